@@ -1,0 +1,115 @@
+//! The `baft` command: renders scene files to PNG.
+//!
+//! `main` only calls [`run`] and maps its result to an exit code; every
+//! error is printed as one sentence on standard error.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use baft::Renderer;
+use baft::scene::{RenderOptions, Scene};
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(
+    name = "baft",
+    version,
+    about = "Renders scenes with the texture-mapping pipeline of fixed-function OpenGL, on the CPU",
+    long_about = "baft (Persian for texture) renders scene files (TOML) through a complete \
+                  fixed-function OpenGL 1.5 texturing pipeline: transforms, lighting, clipping, \
+                  perspective-correct rasterization, wrap modes, filters and mipmaps, texture \
+                  environments and the depth test. See docs/scene-format.md for the file format."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render a scene to a PNG file.
+    Render(RenderArgs),
+}
+
+#[derive(clap::Args)]
+struct RenderArgs {
+    /// The scene file (TOML).
+    scene: PathBuf,
+    /// Where to write the PNG (replaced atomically: never left half-written).
+    #[arg(short, long, value_name = "OUT.png")]
+    output: PathBuf,
+    /// Image size, overriding the scene's, e.g. 1920x1080.
+    #[arg(long, value_name = "WxH", value_parser = parse_size)]
+    size: Option<(u32, u32)>,
+    /// Animation frame to render (animated transforms advance by their rate per frame).
+    #[arg(long, value_name = "N", conflicts_with = "time")]
+    frame: Option<f64>,
+    /// Animation time in seconds (frame = time × the scene's fps).
+    #[arg(long, value_name = "T")]
+    time: Option<f64>,
+    /// Worker threads (0: one per core). The image is the same for any number.
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    threads: usize,
+}
+
+fn parse_size(text: &str) -> Result<(u32, u32), String> {
+    let (w, h) = text
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("`{text}` is not a size like 640x480"))?;
+    let side = |s: &str| {
+        s.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("`{text}` is not a size like 640x480"))
+    };
+    let (w, h) = (side(w)?, side(h)?);
+    baft::pipeline::check_size(w, h).map_err(|e| e.to_string())?;
+    Ok((w, h))
+}
+
+fn run(cli: Cli) -> baft::Result<()> {
+    match cli.command {
+        Command::Render(args) => render(args),
+    }
+}
+
+fn render(args: RenderArgs) -> baft::Result<()> {
+    let ext = args.output.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    if ext.as_deref() != Some("png") {
+        return Err(baft::Error::Parameter(format!(
+            "cannot write {}: baft render writes PNG files (name the output *.png)",
+            args.output.display()
+        )));
+    }
+    let scene = Scene::load(&args.scene)?;
+    let frame = match (args.frame, args.time) {
+        (Some(f), _) => finite("--frame", f)?,
+        (None, Some(t)) => scene.frame_at(finite("--time", t)?),
+        (None, None) => 0.0,
+    };
+    let renderer = Renderer::new(args.threads)?;
+    let options = RenderOptions {
+        size: args.size,
+        frame,
+    };
+    let target = scene.render(&options, &renderer)?;
+    baft::output::save_png(&target, &args.output)
+}
+
+fn finite(flag: &str, v: f64) -> baft::Result<f64> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(baft::Error::Parameter(format!("{flag} must be a finite number, not {v}")))
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("baft: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,3 @@
+//! Geometry: built-in shapes with their texture coordinates.
+
+pub mod shapes;

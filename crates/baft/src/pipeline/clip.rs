@@ -1,0 +1,225 @@
+//! Clipping in homogeneous clip space (digest §5; GL 1.5 §2.12).
+//!
+//! A triangle is clipped against the six planes of the view volume
+//! `−w ≤ x, y, z ≤ w` by Sutherland–Hodgman: each plane keeps the part of
+//! the polygon on its inside, deleting vertices and creating new ones where
+//! edges cross it. A new vertex's clip coordinates *and every varying*
+//! (colours, texture coordinates, …) are interpolated with the same
+//! parameter, as the lecture asks; interpolating in clip space, before the
+//! division by w, is what keeps the later perspective-correct interpolation
+//! exact.
+//!
+//! Shared edges stay watertight: the crossing point of an edge is always
+//! computed from its inside vertex towards its outside vertex, so the two
+//! triangles that share the edge compute bit-identical points whatever
+//! their vertex order. Clipping happens only when a triangle straddles a
+//! plane; most triangles pass the outcode test untouched.
+
+use glam::Vec4;
+
+use super::vertex::{ClipVertex, MAX_VARYINGS};
+
+/// A triangle clipped by six planes has at most 3 + 6 vertices.
+pub(crate) const MAX_CLIPPED: usize = 9;
+
+/// The signed distances of `c` to the six planes; inside where ≥ 0.
+#[inline]
+fn distances(c: Vec4) -> [f32; 6] {
+    [
+        c.w + c.x,
+        c.w - c.x,
+        c.w + c.y,
+        c.w - c.y,
+        c.w + c.z,
+        c.w - c.z,
+    ]
+}
+
+/// Bit k set where the point is outside plane k.
+#[inline]
+pub(crate) fn outcode(c: Vec4) -> u8 {
+    let d = distances(c);
+    let mut code = 0;
+    for (k, dk) in d.iter().enumerate() {
+        // `!(d >= 0)` also puts NaN outside.
+        if !(*dk >= 0.0) {
+            code |= 1 << k;
+        }
+    }
+    code
+}
+
+/// A polygon of at most [`MAX_CLIPPED`] vertices, on the stack.
+pub(crate) struct Polygon {
+    pub verts: [ClipVertex; MAX_CLIPPED],
+    pub len: usize,
+}
+
+impl Polygon {
+    fn empty(fill: &ClipVertex) -> Self {
+        Polygon {
+            verts: [*fill; MAX_CLIPPED],
+            len: 0,
+        }
+    }
+
+    fn push(&mut self, v: ClipVertex) {
+        self.verts[self.len] = v;
+        self.len += 1;
+    }
+
+    pub fn vertices(&self) -> &[ClipVertex] {
+        &self.verts[..self.len]
+    }
+}
+
+/// What clipping made of a triangle.
+pub(crate) enum Clipped {
+    /// Entirely inside: draw it as it is.
+    Inside,
+    /// Entirely outside one plane, or clipped to nothing.
+    Outside,
+    /// The visible part, a convex polygon of 3 to 9 vertices.
+    Polygon(Polygon),
+}
+
+/// Clips triangle `tri`, whose vertices carry `nvar` varyings.
+pub(crate) fn clip_triangle(tri: [&ClipVertex; 3], nvar: usize) -> Clipped {
+    let codes = tri.map(|v| outcode(v.clip));
+    if codes[0] | codes[1] | codes[2] == 0 {
+        return Clipped::Inside;
+    }
+    if codes[0] & codes[1] & codes[2] != 0 {
+        return Clipped::Outside;
+    }
+    let crossed = codes[0] | codes[1] | codes[2];
+    let mut poly = Polygon::empty(tri[0]);
+    for v in tri {
+        poly.push(*v);
+    }
+    for plane in 0..6 {
+        if crossed & (1 << plane) == 0 {
+            continue;
+        }
+        poly = clip_polygon(&poly, plane, nvar);
+        if poly.len < 3 {
+            return Clipped::Outside;
+        }
+    }
+    Clipped::Polygon(poly)
+}
+
+/// One Sutherland–Hodgman step: the part of `poly` inside `plane`.
+fn clip_polygon(poly: &Polygon, plane: usize, nvar: usize) -> Polygon {
+    let mut out = Polygon::empty(&poly.verts[0]);
+    let n = poly.len;
+    for i in 0..n {
+        let a = &poly.verts[i];
+        let b = &poly.verts[(i + 1) % n];
+        let da = distances(a.clip)[plane];
+        let db = distances(b.clip)[plane];
+        let a_in = da >= 0.0;
+        let b_in = db >= 0.0;
+        if a_in {
+            out.push(*a);
+        }
+        if a_in != b_in && out.len < MAX_CLIPPED {
+            // Always from the inside vertex to the outside one (watertight).
+            let (inside, outside, d_in, d_out) = if a_in {
+                (a, b, da, db)
+            } else {
+                (b, a, db, da)
+            };
+            out.push(lerp_vertex(inside, outside, d_in / (d_in - d_out), nvar));
+        }
+    }
+    out
+}
+
+/// `a + t (b − a)` for the clip coordinates and the first `nvar` varyings.
+fn lerp_vertex(a: &ClipVertex, b: &ClipVertex, t: f32, nvar: usize) -> ClipVertex {
+    let mut var = [0.0; MAX_VARYINGS];
+    for k in 0..nvar {
+        var[k] = a.var[k] + t * (b.var[k] - a.var[k]);
+    }
+    ClipVertex {
+        clip: a.clip + t * (b.clip - a.clip),
+        var,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn vertex(x: f32, y: f32, z: f32, w: f32, s: f32) -> ClipVertex {
+        let mut var = [0.0; MAX_VARYINGS];
+        var[0] = s;
+        ClipVertex {
+            clip: Vec4::new(x, y, z, w),
+            var,
+        }
+    }
+
+    #[test]
+    fn inside_and_outside_triangles_are_not_split() {
+        let a = vertex(0.0, 0.0, 0.0, 1.0, 0.0);
+        let b = vertex(0.5, 0.0, 0.0, 1.0, 0.0);
+        let c = vertex(0.0, 0.5, 0.0, 1.0, 0.0);
+        assert!(matches!(clip_triangle([&a, &b, &c], 1), Clipped::Inside));
+        let far = [2.0, 3.0, 4.0].map(|x| vertex(x, 0.0, 0.0, 1.0, 0.0));
+        assert!(matches!(
+            clip_triangle([&far[0], &far[1], &far[2]], 1),
+            Clipped::Outside
+        ));
+    }
+
+    #[test]
+    fn new_vertices_lie_on_the_plane_with_interpolated_attributes() {
+        // An edge from x = 0 to x = 3 (w = 1) crosses x = w at a third.
+        let a = vertex(0.0, 0.0, 0.0, 1.0, 0.0);
+        let b = vertex(3.0, 0.0, 0.0, 1.0, 3.0);
+        let c = vertex(0.0, 0.5, 0.0, 1.0, 0.0);
+        let Clipped::Polygon(p) = clip_triangle([&a, &b, &c], 1) else {
+            panic!("the triangle straddles x = w");
+        };
+        assert_eq!(p.len, 4);
+        for v in p.vertices() {
+            assert!(v.clip.x <= v.clip.w + 1e-6);
+            // s was x along every edge, so it still is.
+            assert!((v.var[0] - v.clip.x).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn a_triangle_behind_the_eye_keeps_only_its_visible_part() {
+        // One vertex behind the eye (w < 0): the near plane cuts it off.
+        let a = vertex(0.0, 0.0, 0.5, 1.0, 0.0);
+        let b = vertex(0.2, 0.0, 0.5, 1.0, 0.0);
+        let c = vertex(0.0, 0.0, -3.0, -2.0, 1.0);
+        let Clipped::Polygon(p) = clip_triangle([&a, &b, &c], 1) else {
+            panic!("the triangle crosses the near plane");
+        };
+        assert!(p.vertices().iter().all(|v| v.clip.w > 0.0 && v.clip.z >= -v.clip.w - 1e-6));
+    }
+
+    #[test]
+    fn shared_edges_clip_to_identical_points() {
+        let p = vertex(0.2, -0.3, 0.1, 1.0, 0.25);
+        let q = vertex(2.7, 0.9, 0.3, 1.3, 0.75);
+        let r1 = vertex(0.0, 0.8, 0.0, 1.0, 0.0);
+        let r2 = vertex(0.5, -0.9, 0.0, 1.0, 0.0);
+        let points = |tri: [&ClipVertex; 3]| match clip_triangle(tri, 1) {
+            Clipped::Polygon(poly) => poly.vertices().iter().map(|v| v.clip).collect::<Vec<_>>(),
+            _ => panic!("both triangles straddle x = w"),
+        };
+        let first = points([&p, &q, &r1]);
+        let second = points([&q, &p, &r2]);
+        // Besides P itself, exactly one point is in both: where PQ meets x = w.
+        let shared: Vec<_> = first
+            .iter()
+            .filter(|c| **c != p.clip && second.contains(c))
+            .collect();
+        assert_eq!(shared.len(), 1, "{first:?} {second:?}");
+    }
+}

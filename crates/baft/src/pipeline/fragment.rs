@@ -1,0 +1,238 @@
+//! Per-fragment operations (GL 1.5 §3.8.13–§4.1): texture environment,
+//! colour sum, alpha test, depth test, blending, and the write.
+//!
+//! A [`Shader`] is one draw's fragment state prepared once: a [`Sampler`]
+//! per complete texture unit (an incomplete one is dropped, as GL treats it
+//! as disabled, §3.8.10), where each unit's coordinates sit among the
+//! varyings, and whether the unit needs λ at all (it does not when the
+//! magnification and minification filters are the same non-mipmap filter).
+
+use glam::{Vec3, Vec4};
+
+use super::state::{AlphaTest, Blend, BlendFactor, DepthState, DrawState, TexEnv, TexEnvMode};
+use super::vertex::Layout;
+use crate::light::{Lighting, Shade};
+use crate::texture::{Format, MagFilter, MinFilter, Sampler};
+
+/// One texture unit prepared for a draw.
+pub(crate) struct Unit<'f> {
+    pub sampler: Sampler<'f>,
+    pub env: TexEnv,
+    pub format: Format,
+    /// Offset of (s, t, r, q) among the varyings.
+    pub coords: usize,
+    /// Whether λ decides anything for this unit's filters.
+    pub needs_lod: bool,
+}
+
+/// One draw's fragment state, prepared for the rasterizer.
+pub(crate) struct Shader<'f> {
+    pub units: Vec<Unit<'f>>,
+    pub secondary: Option<usize>,
+    /// Per-pixel lighting: the lighting and where normal and eye position sit.
+    pub lighting: Option<(&'f Lighting, usize)>,
+    pub alpha_test: Option<AlphaTest>,
+    pub depth: DepthState,
+    pub blend: Option<Blend>,
+    pub color_mask: [bool; 4],
+    /// Number of interpolated varyings.
+    pub varyings: usize,
+}
+
+impl<'f> Shader<'f> {
+    pub fn new(state: &'f DrawState, layout: &Layout) -> Self {
+        let units = state
+            .textures
+            .iter()
+            .take(layout.units)
+            .enumerate()
+            .filter_map(|(k, unit)| {
+                let sampler = Sampler::new(&unit.texture, &unit.sampler, unit.env.lod_bias)?;
+                let p = &unit.sampler;
+                let needs_lod = !matches!(
+                    (p.mag_filter, p.min_filter),
+                    (MagFilter::Nearest, MinFilter::Nearest) | (MagFilter::Linear, MinFilter::Linear)
+                );
+                Some(Unit {
+                    sampler,
+                    env: unit.env,
+                    format: unit.texture.format(),
+                    coords: layout.tex[k],
+                    needs_lod,
+                })
+            })
+            .collect();
+        Shader {
+            units,
+            secondary: layout.secondary,
+            lighting: state.lighting.as_ref().zip(layout.normal_eye),
+            alpha_test: state.alpha_test,
+            depth: state.depth,
+            blend: state.blend,
+            color_mask: state.color_mask,
+            varyings: layout.interpolated,
+        }
+    }
+
+    /// The lighting equation per fragment (per-pixel shading).
+    pub fn light(&self, var: &[f32], front_facing: bool) -> Option<Shade> {
+        let (lighting, at) = self.lighting?;
+        let n = Vec3::from_slice(&var[at..at + 3]).normalize_or_zero();
+        let eye = Vec3::from_slice(&var[at + 3..at + 6]).extend(1.0);
+        Some(if front_facing || !lighting.model.two_side {
+            lighting.shade(eye, n, &lighting.front)
+        } else {
+            lighting.shade(eye, -n, &lighting.back)
+        })
+    }
+}
+
+/// The texture environment, GL 1.5 table 3.22: how texel `ct` of a texture
+/// of `format` combines with the fragment colour `cf` (`cc` is the
+/// environment colour). Texels are stored expanded (luminance as
+/// `(L, L, L, 1)`, see `texture::image`), so `ct.xyz` is the texture's
+/// colour for every format but ALPHA. DECAL is undefined for formats other
+/// than RGB and RGBA; baft passes the fragment colour through there.
+#[inline]
+pub(crate) fn tex_env(mode: TexEnvMode, format: Format, cf: Vec4, ct: Vec4, cc: Vec4) -> Vec4 {
+    let (c, a) = (cf.truncate(), cf.w);
+    let (t, ta) = (ct.truncate(), ct.w);
+    let has_color = format != Format::Alpha;
+    let has_alpha = matches!(format, Format::Alpha | Format::LuminanceAlpha | Format::Rgba);
+    let out = match mode {
+        TexEnvMode::Replace => match format {
+            Format::Alpha => c.extend(ta),
+            Format::Intensity => ct,
+            _ if has_alpha => t.extend(ta),
+            _ => t.extend(a),
+        },
+        TexEnvMode::Modulate => {
+            let rgb = if has_color { c * t } else { c };
+            rgb.extend(a * ta)
+        }
+        TexEnvMode::Decal => match format {
+            Format::Rgb => t.extend(a),
+            Format::Rgba => (c * (1.0 - ta) + t * ta).extend(a),
+            _ => cf,
+        },
+        TexEnvMode::Blend => {
+            let rgb = if has_color {
+                c * (Vec3::ONE - t) + cc.truncate() * t
+            } else {
+                c
+            };
+            let alpha = if format == Format::Intensity {
+                a * (1.0 - ta) + cc.w * ta
+            } else {
+                a * ta
+            };
+            rgb.extend(alpha)
+        }
+        TexEnvMode::Add => {
+            let rgb = if has_color { c + t } else { c };
+            let alpha = if format == Format::Intensity { a + ta } else { a * ta };
+            rgb.extend(alpha)
+        }
+    };
+    out.clamp(Vec4::ZERO, Vec4::ONE)
+}
+
+/// A blend factor's value (GL 1.5 table 4.2) for source `s`, destination `d`
+/// and constant colour `k`.
+#[inline]
+fn factor(f: BlendFactor, s: Vec4, d: Vec4, k: Vec4) -> Vec4 {
+    match f {
+        BlendFactor::Zero => Vec4::ZERO,
+        BlendFactor::One => Vec4::ONE,
+        BlendFactor::SrcColor => s,
+        BlendFactor::OneMinusSrcColor => Vec4::ONE - s,
+        BlendFactor::DstColor => d,
+        BlendFactor::OneMinusDstColor => Vec4::ONE - d,
+        BlendFactor::SrcAlpha => Vec4::splat(s.w),
+        BlendFactor::OneMinusSrcAlpha => Vec4::splat(1.0 - s.w),
+        BlendFactor::DstAlpha => Vec4::splat(d.w),
+        BlendFactor::OneMinusDstAlpha => Vec4::splat(1.0 - d.w),
+        BlendFactor::ConstantColor => k,
+        BlendFactor::OneMinusConstantColor => Vec4::ONE - k,
+        BlendFactor::ConstantAlpha => Vec4::splat(k.w),
+        BlendFactor::OneMinusConstantAlpha => Vec4::splat(1.0 - k.w),
+        BlendFactor::SrcAlphaSaturate => {
+            let f = s.w.min(1.0 - d.w);
+            Vec4::new(f, f, f, 1.0)
+        }
+    }
+}
+
+/// `FUNC_ADD` blending (GL 1.5 §4.1.8): `s·S + d·D`, clamped.
+#[inline]
+pub(crate) fn blend(b: &Blend, src: Vec4, dst: Vec4) -> Vec4 {
+    let sf = factor(b.src, src, dst, b.color);
+    let df = factor(b.dst, src, dst, b.color);
+    (src * sf + dst * df).clamp(Vec4::ZERO, Vec4::ONE)
+}
+
+/// The alpha test (GL 1.5 §4.1.4); the reference is clamped to [0, 1].
+#[inline]
+pub(crate) fn alpha_passes(test: &AlphaTest, alpha: f32) -> bool {
+    test.func.test(alpha, test.reference.clamp(0.0, 1.0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const CF: Vec4 = Vec4::new(0.5, 0.25, 1.0, 0.5);
+    const CC: Vec4 = Vec4::new(1.0, 0.0, 0.0, 0.25);
+
+    fn env(mode: TexEnvMode, format: Format, texel: [f32; 4]) -> Vec4 {
+        let stored = format.convert(texel.map(|v| (v * 255.0) as u8));
+        let ct = Vec4::from_array(stored.map(|v| f32::from(v) / 255.0));
+        tex_env(mode, format, CF, ct, CC)
+    }
+
+    fn close(a: Vec4, b: [f32; 4]) -> bool {
+        a.abs_diff_eq(Vec4::from_array(b), 1e-6)
+    }
+
+    #[test]
+    fn replace_and_decal_follow_table_3_22() {
+        let t = [0.2, 0.4, 0.6, 0.8];
+        assert!(close(env(TexEnvMode::Replace, Format::Rgb, t), [0.2, 0.4, 0.6, 0.5]));
+        assert!(close(env(TexEnvMode::Replace, Format::Rgba, t), [0.2, 0.4, 0.6, 0.8]));
+        assert!(close(env(TexEnvMode::Replace, Format::Luminance, t), [0.2, 0.2, 0.2, 0.5]));
+        assert!(close(env(TexEnvMode::Replace, Format::Alpha, t), [0.5, 0.25, 1.0, 0.8]));
+        assert!(close(env(TexEnvMode::Replace, Format::Intensity, t), [0.2; 4]));
+        assert!(close(env(TexEnvMode::Decal, Format::Rgb, t), [0.2, 0.4, 0.6, 0.5]));
+        // RGBA decal: Cf (1 − At) + Ct At, alpha from the fragment.
+        let d = env(TexEnvMode::Decal, Format::Rgba, t);
+        assert!(close(d, [0.5 * 0.2 + 0.2 * 0.8, 0.25 * 0.2 + 0.4 * 0.8, 0.2 + 0.6 * 0.8, 0.5]));
+    }
+
+    #[test]
+    fn modulate_blend_and_add_follow_table_3_22() {
+        let t = [0.2, 0.4, 0.6, 0.8];
+        let m = env(TexEnvMode::Modulate, Format::Rgba, t);
+        assert!(close(m, [0.1, 0.1, 0.6, 0.4]));
+        let m = env(TexEnvMode::Modulate, Format::Luminance, t);
+        assert!(close(m, [0.1, 0.05, 0.2, 0.5]));
+        let b = env(TexEnvMode::Blend, Format::Rgb, t);
+        assert!(close(b, [0.5 * 0.8 + 0.2, 0.25 * 0.6, 0.4, 0.5]));
+        let b = env(TexEnvMode::Blend, Format::Intensity, t);
+        assert!(close(b, [0.5 * 0.8 + 0.2, 0.25 * 0.8, 0.8, 0.5 * 0.8 + 0.25 * 0.2]));
+        let a = env(TexEnvMode::Add, Format::Rgba, t);
+        assert!(close(a, [0.7, 0.65, 1.0, 0.4]));
+        let a = env(TexEnvMode::Add, Format::Intensity, t);
+        assert!(close(a, [0.7, 0.45, 1.0, 0.7]));
+    }
+
+    #[test]
+    fn blending_with_source_alpha() {
+        let b = Blend {
+            src: BlendFactor::SrcAlpha,
+            dst: BlendFactor::OneMinusSrcAlpha,
+            color: Vec4::ZERO,
+        };
+        let out = blend(&b, Vec4::new(1.0, 0.0, 0.0, 0.25), Vec4::new(0.0, 0.0, 1.0, 1.0));
+        assert!(close(out, [0.25, 0.0, 0.75, 0.25 * 0.25 + 0.75]));
+    }
+}

@@ -1,0 +1,183 @@
+//! Rasterization and the fragment loop (digest §4; GL 1.5 §3.5.1, §3.8).
+//!
+//! A triangle is walked over its bounding box within one tile in aligned
+//! 2x2 pixel *quads*. Coverage comes from the fixed-point edge functions;
+//! a quad with any pixel covered is interpolated at all four pixel centres,
+//! so that the differences across the quad give ∂s/∂x, ∂t/∂x, ∂s/∂y and
+//! ∂t/∂y for λ (GL 1.5 §3.8.8) — one λ per quad per texture unit, as
+//! llvmpipe computes it. Every varying is perspective-correct: its plane
+//! holds `varying/w`, and is multiplied by `w = 1/(1/w)` per pixel, one
+//! division per pixel (the lecture's hyperbolic interpolation, eq. 3.6).
+//!
+//! Then per covered pixel, in GL's order: texturing (each unit's sample and
+//! environment), colour sum, alpha test, depth test, blending, the write.
+//! Without an alpha test no fragment is discarded after the depth test, so
+//! the depth test runs first there and hidden fragments are not textured.
+
+use glam::Vec4;
+
+use super::fragment::{Shader, alpha_passes, blend, tex_env};
+use super::setup::{Plane, Triangle, eval};
+use super::target::to_unorm8;
+use super::vertex::{COLOR, MAX_VARYINGS};
+
+/// Pixel offsets of a quad's four pixels: top-left, top-right, bottom-left,
+/// bottom-right (rows count down).
+const QUAD: [(i32, i32); 4] = [(0, 0), (1, 0), (0, 1), (1, 1)];
+
+/// The rows of the framebuffer one task owns: a band of whole rows.
+pub(crate) struct Band<'a> {
+    pub color: &'a mut [[u8; 4]],
+    pub depth: &'a mut [f32],
+    pub width: usize,
+    /// The band's first row.
+    pub y0: i32,
+}
+
+/// Rasterizes `tri` inside `rect` (`x0, y0, x1, y1`, within `band`).
+pub(crate) fn triangle(
+    tri: &Triangle,
+    shader: &Shader<'_>,
+    planes: &[Plane],
+    band: &mut Band<'_>,
+    rect: [i32; 4],
+) {
+    let x0 = tri.bounds[0].max(rect[0]);
+    let y0 = tri.bounds[1].max(rect[1]);
+    let x1 = tri.bounds[2].min(rect[2]);
+    let y1 = tri.bounds[3].min(rect[3]);
+    if x0 >= x1 || y0 >= y1 {
+        return;
+    }
+    let start = tri.planes as usize;
+    let planes = &planes[start..start + shader.varyings];
+    let [e0, e1, e2] = &tri.edges;
+    let mut qy = y0 & !1;
+    while qy < y1 {
+        let mut qx = x0 & !1;
+        // Edge values at the quad's top-left pixel, stepped along the row.
+        let mut row = [e0.at(qx, qy), e1.at(qx, qy), e2.at(qx, qy)];
+        while qx < x1 {
+            let mut mask = 0u8;
+            for (k, &(dx, dy)) in QUAD.iter().enumerate() {
+                let (x, y) = (qx + dx, qy + dy);
+                let inside = x >= x0 && x < x1 && y >= y0 && y < y1;
+                let e = |i: usize, edge: &super::setup::Edge| {
+                    row[i] + edge.step_x * i64::from(dx) + edge.step_y * i64::from(dy)
+                };
+                if inside && e(0, e0) >= 0 && e(1, e1) >= 0 && e(2, e2) >= 0 {
+                    mask |= 1 << k;
+                }
+            }
+            if mask != 0 {
+                quad(tri, shader, planes, band, qx, qy, mask);
+            }
+            qx += 2;
+            row[0] += 2 * e0.step_x;
+            row[1] += 2 * e1.step_x;
+            row[2] += 2 * e2.step_x;
+        }
+        qy += 2;
+    }
+}
+
+/// Shades the covered pixels (`mask`, bit k for `QUAD[k]`) of the quad at
+/// (`qx`, `qy`).
+fn quad(
+    tri: &Triangle,
+    shader: &Shader<'_>,
+    planes: &[Plane],
+    band: &mut Band<'_>,
+    qx: i32,
+    qy: i32,
+    mask: u8,
+) {
+    let n = shader.varyings;
+    let flat = usize::from(tri.flat).min(n);
+    let mut var = [[0.0f32; MAX_VARYINGS]; 4];
+    for (k, &(dx, dy)) in QUAD.iter().enumerate() {
+        let (x, y) = ((qx + dx) as f32, (qy + dy) as f32);
+        let w = 1.0 / eval(&tri.inv_w, tri.origin, x, y);
+        let v = &mut var[k];
+        for i in 0..flat {
+            v[i] = eval(&planes[i], tri.origin, x, y);
+        }
+        for i in flat..n {
+            v[i] = eval(&planes[i], tri.origin, x, y) * w;
+        }
+    }
+
+    // Texture coordinates (s/q, t/q) per unit and pixel, and λ per unit.
+    let mut st = [[(0.0f32, 0.0f32); 4]; super::state::MAX_TEXTURE_UNITS];
+    let mut lod = [0.0f32; super::state::MAX_TEXTURE_UNITS];
+    for (u, unit) in shader.units.iter().enumerate() {
+        for k in 0..4 {
+            let c = &var[k][unit.coords..unit.coords + 4];
+            let inv_q = 1.0 / c[3];
+            st[u][k] = (c[0] * inv_q, c[1] * inv_q);
+        }
+        if unit.needs_lod {
+            let [p0, p1, p2, _] = st[u];
+            lod[u] = unit
+                .sampler
+                .lod(p1.0 - p0.0, p1.1 - p0.1, p2.0 - p0.0, p2.1 - p0.1);
+        }
+    }
+
+    let early_depth = shader.alpha_test.is_none();
+    for (k, &(dx, dy)) in QUAD.iter().enumerate() {
+        if mask & (1 << k) == 0 {
+            continue;
+        }
+        let (x, y) = (qx + dx, qy + dy);
+        let index = (y - band.y0) as usize * band.width + x as usize;
+        let z = eval(&tri.z, tri.origin, x as f32, y as f32).clamp(0.0, 1.0);
+        let depth = shader.depth;
+        if depth.test && early_depth && !depth.func.test(z, band.depth[index]) {
+            continue;
+        }
+        let v = &var[k];
+        let (mut color, secondary) = match shader.light(v, tri.front_facing) {
+            Some(shade) => (shade.primary, Some(shade.secondary)),
+            None => (
+                Vec4::from_slice(&v[COLOR..COLOR + 4]),
+                shader.secondary.map(|at| Vec4::from_slice(&v[at..at + 4])),
+            ),
+        };
+        for (u, unit) in shader.units.iter().enumerate() {
+            let (s, t) = st[u][k];
+            let texel = unit.sampler.sample(s, t, lod[u]);
+            color = tex_env(unit.env.mode, unit.format, color, texel, unit.env.color);
+        }
+        if let Some(sec) = secondary {
+            color = (color + sec.truncate().extend(0.0)).min(Vec4::ONE);
+        }
+        if let Some(test) = &shader.alpha_test {
+            if !alpha_passes(test, color.w) {
+                continue;
+            }
+        }
+        if depth.test {
+            if !early_depth && !depth.func.test(z, band.depth[index]) {
+                continue;
+            }
+            if depth.write {
+                band.depth[index] = z;
+            }
+        }
+        let out = match &shader.blend {
+            Some(b) => {
+                let dst = band.color[index].map(f32::from);
+                blend(b, color, Vec4::from_array(dst) / 255.0)
+            }
+            None => color,
+        };
+        let out = to_unorm8(out);
+        let px = &mut band.color[index];
+        for c in 0..4 {
+            if shader.color_mask[c] {
+                px[c] = out[c];
+            }
+        }
+    }
+}

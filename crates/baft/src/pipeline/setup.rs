@@ -1,0 +1,317 @@
+//! Triangle setup (digest §4–5; GL 1.5 §2.11, §3.5): perspective division,
+//! the viewport, facing and culling, and the equations the rasterizer
+//! evaluates — fixed-point edge functions for coverage, plane equations for
+//! depth and for every varying.
+//!
+//! **Coverage.** Vertex positions are snapped to 1/2^[`SUBPIXEL_BITS`] of a
+//! pixel and the edge functions are evaluated exactly in integers, so two
+//! triangles sharing an edge agree on every pixel centre. A centre exactly
+//! on an edge belongs to the triangle for which that edge is a *top* or
+//! *left* edge (in the image, y down), so exactly one of the two owns it.
+//!
+//! **Interpolation.** The lecture's hyperbolic interpolation (eq. 3.6):
+//! `1/w` and every `varying/w` are linear in screen space, so each gets a
+//! plane `a + (x − x0)·∂/∂x + (y − y0)·∂/∂y`; per pixel the rasterizer
+//! divides by the interpolated `1/w` once and multiplies. Window z is
+//! linear in screen space as it is (GL 1.5 §3.5.1) and gets its own plane,
+//! with the polygon offset folded into its constant.
+
+use super::clip::Clipped;
+use super::state::{CullFace, DrawState, FrontFace};
+use super::vertex::{COLOR, ClipVertex, Layout};
+
+/// Sub-pixel precision of vertex positions (llvmpipe's `FIXED_ORDER` is
+/// also 8). Positions after clipping lie in the viewport, whose corners are
+/// limited to ±2^16 pixels (see [`MAX_COORD`]), so snapped coordinates fit
+/// in 2^24 and an edge function, a sum of two products of such values, in
+/// 2^50: far inside i64.
+pub(crate) const SUBPIXEL_BITS: u32 = 8;
+const SUBPIXEL: f32 = (1 << SUBPIXEL_BITS) as f32;
+const HALF_PIXEL: i64 = 1 << (SUBPIXEL_BITS - 1);
+
+/// The largest |window coordinate| the fixed-point setup admits.
+pub(crate) const MAX_COORD: f32 = 65536.0;
+
+/// `a + (x − x0)·dx + (y − y0)·dy` over the triangle's pixels.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct Plane {
+    pub a: f32,
+    pub dx: f32,
+    pub dy: f32,
+}
+
+/// An edge function `E(x, y) = a·x + b·y + c` in sub-pixel units, ≥ 0 inside.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Edge {
+    /// Change of E per pixel step in x and in y.
+    pub step_x: i64,
+    pub step_y: i64,
+    /// E at the centre of pixel (0, 0), with the fill-rule bias folded in.
+    pub at_origin: i64,
+}
+
+impl Edge {
+    /// E at the centre of pixel (x, y).
+    #[inline]
+    pub fn at(&self, x: i32, y: i32) -> i64 {
+        self.at_origin + self.step_x * i64::from(x) + self.step_y * i64::from(y)
+    }
+}
+
+/// A triangle ready to rasterize.
+#[derive(Clone, Debug)]
+pub(crate) struct Triangle {
+    /// Index of its draw in the frame.
+    pub draw: u32,
+    pub edges: [Edge; 3],
+    /// Pixel bounds, `x0..x1` × `y0..y1` (rows counted from the top).
+    pub bounds: [i32; 4],
+    /// The point planes are measured from (pixel units, y down).
+    pub origin: (f32, f32),
+    pub z: Plane,
+    pub inv_w: Plane,
+    /// Offset of its varying planes in the frame's plane list.
+    pub planes: u32,
+    /// The first `flat` varyings are constant (flat shading): not divided by w.
+    pub flat: u8,
+    pub front_facing: bool,
+}
+
+/// The screen position of a vertex and its values for interpolation.
+struct Screen {
+    x: f32,
+    y: f32,
+    z: f32,
+    inv_w: f32,
+}
+
+/// Per-draw constants of setup.
+pub(crate) struct Setup<'s> {
+    state: &'s DrawState,
+    layout: Layout,
+    target_height: f32,
+    /// Pixel rectangle writes may touch: the target ∩ the scissor box.
+    clip_rect: [i32; 4],
+    flat: bool,
+}
+
+impl<'s> Setup<'s> {
+    pub fn new(state: &'s DrawState, layout: Layout, width: u32, height: u32) -> Self {
+        let mut rect = [0, 0, width as i32, height as i32];
+        if let Some([sx, sy, sw, sh]) = state.scissor {
+            // Scissor is in GL window coordinates (y up); rows count from the top.
+            let top = height as i32 - (sy + sh);
+            rect = [
+                rect[0].max(sx),
+                rect[1].max(top),
+                rect[2].min(sx + sw),
+                rect[3].min(top + sh),
+            ];
+        }
+        Setup {
+            state,
+            layout,
+            target_height: height as f32,
+            clip_rect: rect,
+            flat: state.shade_model == super::state::ShadeModel::Flat,
+        }
+    }
+
+    /// Sets up triangle `v` (already inside the view volume), appending its
+    /// varying planes to `planes`. `None` if it is culled, degenerate or
+    /// covers no pixel of the target.
+    pub fn triangle(
+        &self,
+        draw: u32,
+        mut v: [ClipVertex; 3],
+        planes: &mut Vec<Plane>,
+    ) -> Option<Triangle> {
+        let vp = &self.state.viewport;
+        let (half_w, half_h) = (vp.width as f32 * 0.5, vp.height as f32 * 0.5);
+        let (cx, cy) = (vp.x as f32 + half_w, vp.y as f32 + half_h);
+        let (zs, zo) = ((vp.far - vp.near) * 0.5, (vp.far + vp.near) * 0.5);
+        let screen = v.map(|cv| {
+            let inv_w = 1.0 / cv.clip.w;
+            let ndc = cv.clip.truncate() * inv_w;
+            Screen {
+                x: cx + ndc.x * half_w,
+                // Window y is up (GL); rows are counted from the top.
+                y: self.target_height - (cy + ndc.y * half_h),
+                z: zo + ndc.z * zs,
+                inv_w,
+            }
+        });
+        if screen
+            .iter()
+            .any(|s| !(s.x.abs() <= MAX_COORD && s.y.abs() <= MAX_COORD && s.inv_w > 0.0))
+        {
+            return None;
+        }
+        // Signed area in window coordinates (y up): positive is
+        // counter-clockwise (GL 1.5 §3.5.1 eq. 3.6). Rows run down, so negate.
+        let area = -((screen[1].x - screen[0].x) * (screen[2].y - screen[0].y)
+            - (screen[2].x - screen[0].x) * (screen[1].y - screen[0].y));
+        let front_facing = (area > 0.0) == (self.state.front_face == FrontFace::Ccw);
+        match self.state.cull {
+            Some(CullFace::FrontAndBack) => return None,
+            Some(CullFace::Front) if front_facing => return None,
+            Some(CullFace::Back) if !front_facing => return None,
+            _ => {}
+        }
+        if let (Some(back), false) = (self.layout.back, front_facing) {
+            for cv in &mut v {
+                cv.var.copy_within(back..back + 8, COLOR);
+            }
+        }
+
+        // Fixed-point positions and edge functions.
+        let fixed = screen
+            .each_ref()
+            .map(|s| ((s.x * SUBPIXEL).round() as i64, (s.y * SUBPIXEL).round() as i64));
+        let mut order = [0usize, 1, 2];
+        let det = (fixed[1].0 - fixed[0].0) * (fixed[2].1 - fixed[0].1)
+            - (fixed[1].1 - fixed[0].1) * (fixed[2].0 - fixed[0].0);
+        if det == 0 {
+            return None;
+        }
+        if det < 0 {
+            order.swap(1, 2);
+        }
+        let p = order.map(|k| fixed[k]);
+        let edges = [(0, 1), (1, 2), (2, 0)].map(|(i, j)| edge(p[i], p[j]));
+
+        let lo_x = p.iter().map(|q| q.0).min().expect("three vertices");
+        let hi_x = p.iter().map(|q| q.0).max().expect("three vertices");
+        let lo_y = p.iter().map(|q| q.1).min().expect("three vertices");
+        let hi_y = p.iter().map(|q| q.1).max().expect("three vertices");
+        // Pixel x is covered only if its centre x·S + S/2 lies in [lo, hi].
+        let first = |lo: i64| (lo - HALF_PIXEL).div_euclid(1 << SUBPIXEL_BITS) as i32;
+        let last = |hi: i64| ((hi - HALF_PIXEL).div_euclid(1 << SUBPIXEL_BITS) + 1) as i32;
+        let r = self.clip_rect;
+        let bounds = [
+            first(lo_x).max(r[0]),
+            first(lo_y).max(r[1]),
+            last(hi_x).min(r[2]),
+            last(hi_y).min(r[3]),
+        ];
+        if bounds[0] >= bounds[2] || bounds[1] >= bounds[3] {
+            return None;
+        }
+
+        // Planes, from the unsnapped positions.
+        let origin = (screen[0].x, screen[0].y);
+        let d1 = (screen[1].x - screen[0].x, screen[1].y - screen[0].y);
+        let d2 = (screen[2].x - screen[0].x, screen[2].y - screen[0].y);
+        let denom = d1.0 * d2.1 - d2.0 * d1.1;
+        if denom == 0.0 || !denom.is_finite() {
+            return None;
+        }
+        let inv = 1.0 / denom;
+        let plane = |v0: f32, v1: f32, v2: f32| {
+            let (e1, e2) = (v1 - v0, v2 - v0);
+            Plane {
+                a: v0,
+                dx: (e1 * d2.1 - e2 * d1.1) * inv,
+                dy: (e2 * d1.0 - e1 * d2.0) * inv,
+            }
+        };
+        let mut z = plane(screen[0].z, screen[1].z, screen[2].z);
+        if let Some(offset) = self.state.polygon_offset {
+            // GL 1.5 §3.5.5 eq. 3.10: o = m·factor + r·units, m the maximum
+            // depth slope, r the resolution of a 24-bit depth buffer.
+            let m = z.dx.abs().max(z.dy.abs());
+            z.a += m * offset.factor + DEPTH_RESOLUTION * offset.units;
+        }
+        let inv_w = plane(screen[0].inv_w, screen[1].inv_w, screen[2].inv_w);
+
+        let flat = if self.flat { self.flat_count() } else { 0 };
+        let at = planes.len() as u32;
+        for k in 0..self.layout.interpolated {
+            let val = v.each_ref().map(|cv| cv.var[k]);
+            planes.push(if k < flat {
+                Plane {
+                    a: val[0],
+                    dx: 0.0,
+                    dy: 0.0,
+                }
+            } else {
+                let w = screen.each_ref().map(|s| s.inv_w);
+                plane(val[0] * w[0], val[1] * w[1], val[2] * w[2])
+            });
+        }
+        Some(Triangle {
+            draw,
+            edges,
+            bounds,
+            origin,
+            z,
+            inv_w,
+            planes: at,
+            flat: flat as u8,
+            front_facing,
+        })
+    }
+
+    /// How many leading varyings are colours (primary, and secondary if any).
+    fn flat_count(&self) -> usize {
+        if self.layout.secondary == Some(4) { 8 } else { 4 }
+    }
+
+    /// Sets up every triangle of a clipped result, fanning polygons from
+    /// their first vertex.
+    pub fn clipped(
+        &self,
+        draw: u32,
+        tri: [ClipVertex; 3],
+        clipped: Clipped,
+        planes: &mut Vec<Plane>,
+        mut emit: impl FnMut(Triangle),
+    ) {
+        match clipped {
+            Clipped::Outside => {}
+            Clipped::Inside => {
+                if let Some(t) = self.triangle(draw, tri, planes) {
+                    emit(t);
+                }
+            }
+            Clipped::Polygon(poly) => {
+                let vs = poly.vertices();
+                for i in 1..vs.len() - 1 {
+                    if let Some(t) = self.triangle(draw, [vs[0], vs[i], vs[i + 1]], planes) {
+                        emit(t);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The smallest difference a 24-bit depth buffer resolves, `r` of §3.5.5.
+pub(crate) const DEPTH_RESOLUTION: f32 = 1.0 / 16_777_216.0;
+
+/// The edge function of the directed edge `a → b`, positive on its left in
+/// the image (the interior of a triangle whose fixed-point area is
+/// positive), biased by the top-left rule.
+fn edge(a: (i64, i64), b: (i64, i64)) -> Edge {
+    // E(p) = (bx − ax)(py − ay) − (by − ay)(px − ax) = A·px + B·py + C.
+    let step_a = a.1 - b.1;
+    let step_b = b.0 - a.0;
+    let c = -(step_a * a.0 + step_b * a.1);
+    // The gradient (A, B) points inside. A top edge is horizontal with the
+    // interior below it (A = 0, B > 0); a left edge has the interior to its
+    // right (A > 0). Points on other edges need E > 0, that is E − 1 ≥ 0.
+    let top_left = step_a > 0 || (step_a == 0 && step_b > 0);
+    let bias = if top_left { 0 } else { -1 };
+    let s = 1i64 << SUBPIXEL_BITS;
+    Edge {
+        step_x: step_a * s,
+        step_y: step_b * s,
+        at_origin: step_a * HALF_PIXEL + step_b * HALF_PIXEL + c + bias,
+    }
+}
+
+/// Evaluates a plane at the centre of pixel (x, y) relative to `origin`.
+#[inline]
+pub(crate) fn eval(p: &Plane, origin: (f32, f32), x: f32, y: f32) -> f32 {
+    p.a + (x + 0.5 - origin.0) * p.dx + (y + 0.5 - origin.1) * p.dy
+}

@@ -1,0 +1,327 @@
+//! Fixed-function state as data: small `Copy` enums and structs, one per GL
+//! state group, each with GL's default and a `parse` for scene files.
+
+use std::sync::Arc;
+
+use glam::{Mat4, Vec4};
+
+use crate::light::Lighting;
+use crate::texture::{SamplerParams, Texture};
+
+macro_rules! named_enum {
+    ($(#[$m:meta])* $name:ident { $($(#[$vm:meta])* $variant:ident = $text:literal),+ $(,)? }) => {
+        $(#[$m])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum $name { $($(#[$vm])* $variant),+ }
+
+        impl $name {
+            /// The names scene files use, in declaration order.
+            pub const NAMES: &'static [&'static str] = &[$($text),+];
+
+            /// Parses one of [`Self::NAMES`].
+            pub fn parse(name: &str) -> Option<Self> {
+                match name {
+                    $($text => Some($name::$variant),)+
+                    _ => None,
+                }
+            }
+
+            /// The name [`Self::parse`] accepts for this value.
+            pub fn name(self) -> &'static str {
+                match self { $($name::$variant => $text),+ }
+            }
+        }
+    };
+}
+
+named_enum! {
+    /// A comparison for the depth and alpha tests (`glDepthFunc`, `glAlphaFunc`).
+    CompareFunc {
+        Never = "never", Less = "less", Equal = "equal", Lequal = "lequal",
+        Greater = "greater", Notequal = "notequal", Gequal = "gequal", Always = "always",
+    }
+}
+
+impl CompareFunc {
+    /// Whether `incoming` passes against `stored`.
+    #[inline]
+    pub fn test(self, incoming: f32, stored: f32) -> bool {
+        match self {
+            CompareFunc::Never => false,
+            CompareFunc::Less => incoming < stored,
+            CompareFunc::Equal => incoming == stored,
+            CompareFunc::Lequal => incoming <= stored,
+            CompareFunc::Greater => incoming > stored,
+            CompareFunc::Notequal => incoming != stored,
+            CompareFunc::Gequal => incoming >= stored,
+            CompareFunc::Always => true,
+        }
+    }
+}
+
+named_enum! {
+    /// Which faces `glCullFace` discards when culling is enabled.
+    CullFace { Front = "front", Back = "back", FrontAndBack = "front_and_back" }
+}
+
+named_enum! {
+    /// Which winding is front-facing (`glFrontFace`).
+    FrontFace { Ccw = "ccw", Cw = "cw" }
+}
+
+named_enum! {
+    /// `glShadeModel`, plus per-pixel lighting (an option beyond GL 1.5: the
+    /// lighting equation evaluated per fragment with the interpolated normal).
+    ShadeModel { Flat = "flat", Smooth = "smooth", PerPixel = "per_pixel" }
+}
+
+named_enum! {
+    /// The texture environment mode (GL 1.5 §3.8.13, table 3.22).
+    TexEnvMode {
+        Replace = "replace", Modulate = "modulate", Decal = "decal", Blend = "blend", Add = "add",
+    }
+}
+
+named_enum! {
+    /// A blend factor (GL 1.5 §4.1.8, table 4.2).
+    BlendFactor {
+        Zero = "zero", One = "one",
+        SrcColor = "src_color", OneMinusSrcColor = "one_minus_src_color",
+        DstColor = "dst_color", OneMinusDstColor = "one_minus_dst_color",
+        SrcAlpha = "src_alpha", OneMinusSrcAlpha = "one_minus_src_alpha",
+        DstAlpha = "dst_alpha", OneMinusDstAlpha = "one_minus_dst_alpha",
+        ConstantColor = "constant_color", OneMinusConstantColor = "one_minus_constant_color",
+        ConstantAlpha = "constant_alpha", OneMinusConstantAlpha = "one_minus_constant_alpha",
+        SrcAlphaSaturate = "src_alpha_saturate",
+    }
+}
+
+/// The primitives of `glBegin` that make polygons.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Primitive {
+    Triangles,
+    TriangleStrip,
+    TriangleFan,
+    Quads,
+    QuadStrip,
+    /// One convex polygon, drawn as a fan from its first vertex.
+    Polygon,
+}
+
+impl Primitive {
+    pub const NAMES: &'static [&'static str] = &[
+        "triangles",
+        "triangle_strip",
+        "triangle_fan",
+        "quads",
+        "quad_strip",
+        "polygon",
+    ];
+
+    pub fn parse(name: &str) -> Option<Self> {
+        Some(match name {
+            "triangles" => Primitive::Triangles,
+            "triangle_strip" => Primitive::TriangleStrip,
+            "triangle_fan" => Primitive::TriangleFan,
+            "quads" => Primitive::Quads,
+            "quad_strip" => Primitive::QuadStrip,
+            "polygon" => Primitive::Polygon,
+            _ => return None,
+        })
+    }
+}
+
+/// The viewport and depth range (`glViewport`, `glDepthRange`), in window
+/// coordinates with y up (GL's).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Viewport {
+    pub x: i32,
+    pub y: i32,
+    pub width: u32,
+    pub height: u32,
+    pub near: f32,
+    pub far: f32,
+}
+
+impl Viewport {
+    /// The whole of a `width`x`height` target, depth range [0, 1].
+    pub fn full(width: u32, height: u32) -> Self {
+        Viewport {
+            x: 0,
+            y: 0,
+            width,
+            height,
+            near: 0.0,
+            far: 1.0,
+        }
+    }
+}
+
+/// The depth buffer test (`GL_DEPTH_TEST`, `glDepthFunc`, `glDepthMask`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DepthState {
+    pub test: bool,
+    pub func: CompareFunc,
+    pub write: bool,
+}
+
+impl Default for DepthState {
+    fn default() -> Self {
+        DepthState {
+            test: false,
+            func: CompareFunc::Less,
+            write: true,
+        }
+    }
+}
+
+/// `glPolygonOffset(factor, units)` (GL 1.5 §3.5.5).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PolygonOffset {
+    pub factor: f32,
+    pub units: f32,
+}
+
+/// `glBlendFunc` (with `glBlendColor` for the constant factors); the
+/// equation is `FUNC_ADD`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Blend {
+    pub src: BlendFactor,
+    pub dst: BlendFactor,
+    pub color: Vec4,
+}
+
+/// `glAlphaFunc(func, reference)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AlphaTest {
+    pub func: CompareFunc,
+    pub reference: f32,
+}
+
+/// The texture environment of one unit (`glTexEnv`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TexEnv {
+    pub mode: TexEnvMode,
+    /// `TEXTURE_ENV_COLOR`, used by BLEND.
+    pub color: Vec4,
+    /// The unit's `TEXTURE_LOD_BIAS` (GL 1.4), added to the texture's.
+    pub lod_bias: f32,
+}
+
+impl Default for TexEnv {
+    fn default() -> Self {
+        TexEnv {
+            mode: TexEnvMode::Modulate,
+            color: Vec4::ZERO,
+            lod_bias: 0.0,
+        }
+    }
+}
+
+/// One texture unit: a texture, how it is sampled, how its value combines
+/// with the fragment's colour, and its texture matrix.
+#[derive(Clone, Debug)]
+pub struct TextureUnit {
+    pub texture: Arc<Texture>,
+    pub sampler: SamplerParams,
+    pub env: TexEnv,
+    /// Applied to (s, t, r, q) per vertex (GL 1.5 §2.11.2).
+    pub matrix: Mat4,
+}
+
+impl TextureUnit {
+    /// `texture` with its sampler parameters, GL's default environment
+    /// (MODULATE) and an identity texture matrix.
+    pub fn new(texture: Arc<Texture>, sampler: SamplerParams) -> Self {
+        TextureUnit {
+            texture,
+            sampler,
+            env: TexEnv::default(),
+            matrix: Mat4::IDENTITY,
+        }
+    }
+}
+
+/// The most texture units a draw may use (GL 1.3 multitexture).
+pub const MAX_TEXTURE_UNITS: usize = 4;
+
+/// Everything one draw call needs: the GL state at the time of `glEnd`.
+#[derive(Clone, Debug)]
+pub struct DrawState {
+    pub modelview: Mat4,
+    pub projection: Mat4,
+    pub viewport: Viewport,
+    /// `GL_NORMALIZE`: normals are normalised after the modelview.
+    pub normalize: bool,
+    /// `None` is lighting disabled: vertices keep their own colour.
+    pub lighting: Option<Lighting>,
+    pub shade_model: ShadeModel,
+    /// Enabled texture units, applied in order (at most [`MAX_TEXTURE_UNITS`]).
+    pub textures: Vec<TextureUnit>,
+    pub cull: Option<CullFace>,
+    pub front_face: FrontFace,
+    pub depth: DepthState,
+    pub polygon_offset: Option<PolygonOffset>,
+    pub alpha_test: Option<AlphaTest>,
+    pub blend: Option<Blend>,
+    /// Which of R, G, B, A are written (`glColorMask`).
+    pub color_mask: [bool; 4],
+    /// The scissor box in window coordinates (x, y, width, height), y up.
+    pub scissor: Option<[i32; 4]>,
+}
+
+impl DrawState {
+    /// GL's initial state for a `width`x`height` target, with the given
+    /// matrices. (GL's defaults: no depth test, no lighting, no texture,
+    /// smooth shading, no culling.)
+    pub fn new(width: u32, height: u32) -> Self {
+        DrawState {
+            modelview: Mat4::IDENTITY,
+            projection: Mat4::IDENTITY,
+            viewport: Viewport::full(width, height),
+            normalize: false,
+            lighting: None,
+            shade_model: ShadeModel::Smooth,
+            textures: Vec::new(),
+            cull: None,
+            front_face: FrontFace::Ccw,
+            depth: DepthState::default(),
+            polygon_offset: None,
+            alpha_test: None,
+            blend: None,
+            color_mask: [true; 4],
+            scissor: None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_round_trip() {
+        for name in CompareFunc::NAMES {
+            assert_eq!(CompareFunc::parse(name).unwrap().name(), *name);
+        }
+        for name in BlendFactor::NAMES {
+            assert_eq!(BlendFactor::parse(name).unwrap().name(), *name);
+        }
+        assert_eq!(TexEnvMode::parse("decal"), Some(TexEnvMode::Decal));
+        assert_eq!(TexEnvMode::parse("DECAL"), None);
+    }
+
+    #[test]
+    fn compare_functions_follow_their_names() {
+        let cases = [(1.0, 2.0), (2.0, 2.0), (3.0, 2.0)];
+        let results = |f: CompareFunc| cases.map(|(a, b)| f.test(a, b));
+        assert_eq!(results(CompareFunc::Less), [true, false, false]);
+        assert_eq!(results(CompareFunc::Lequal), [true, true, false]);
+        assert_eq!(results(CompareFunc::Equal), [false, true, false]);
+        assert_eq!(results(CompareFunc::Notequal), [true, false, true]);
+        assert_eq!(results(CompareFunc::Gequal), [false, true, true]);
+        assert_eq!(results(CompareFunc::Greater), [false, false, true]);
+        assert_eq!(results(CompareFunc::Never), [false; 3]);
+        assert_eq!(results(CompareFunc::Always), [true; 3]);
+    }
+}

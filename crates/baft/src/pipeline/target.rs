@@ -1,0 +1,128 @@
+//! The framebuffer: an RGBA8 colour buffer and a depth buffer.
+//!
+//! Rows are stored top first (row 0 is the top of the image, as PNG stores
+//! it); GL's window coordinates have y up, and setup converts between the
+//! two once per vertex. Colour is 8 bits per channel as in the reference
+//! implementation, so blending reads back what an 8-bit GL framebuffer
+//! holds. Depth is an f32 in [0, 1] per pixel; polygon offset's unit is the
+//! resolution of a 24-bit buffer (see `setup::DEPTH_RESOLUTION`).
+
+use glam::Vec4;
+
+use crate::error::{Error, Result};
+
+/// The largest image side baft renders (GL's `MAX_VIEWPORT_DIMS` in Mesa).
+pub const MAX_TARGET_SIZE: u32 = 16384;
+
+/// The most pixels one image may have: 2^28 (16384 x 16384), 2 GiB of
+/// colour and depth.
+pub const MAX_TARGET_PIXELS: u64 = 1 << 28;
+
+/// A colour and depth buffer.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Target {
+    width: u32,
+    height: u32,
+    pub(crate) color: Vec<[u8; 4]>,
+    pub(crate) depth: Vec<f32>,
+}
+
+/// Converts a colour in [0, 1] to 8 bits, rounding to nearest (as
+/// llvmpipe does, measured: SCENES.md §1.6).
+#[inline]
+pub(crate) fn to_unorm8(c: Vec4) -> [u8; 4] {
+    let v = c.clamp(Vec4::ZERO, Vec4::ONE) * 255.0 + Vec4::splat(0.5);
+    [v.x as u8, v.y as u8, v.z as u8, v.w as u8]
+}
+
+impl Target {
+    /// A `width`x`height` buffer cleared to transparent black and depth 1.
+    pub fn new(width: u32, height: u32) -> Result<Self> {
+        check_size(width, height)?;
+        let n = width as usize * height as usize;
+        Ok(Target {
+            width,
+            height,
+            color: vec![[0, 0, 0, 0]; n],
+            depth: vec![1.0; n],
+        })
+    }
+
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// `glClear` of the colour buffer to `color` (RGBA in [0, 1]).
+    pub fn clear_color(&mut self, color: Vec4) {
+        self.color.fill(to_unorm8(color));
+    }
+
+    /// `glClear` of the depth buffer to `depth` (clamped to [0, 1]).
+    pub fn clear_depth(&mut self, depth: f32) {
+        self.depth.fill(depth.clamp(0.0, 1.0));
+    }
+
+    /// The colour of the pixel in column `x`, row `y` from the top.
+    pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
+        self.color[y as usize * self.width as usize + x as usize]
+    }
+
+    /// The depth of the pixel in column `x`, row `y` from the top.
+    pub fn depth_at(&self, x: u32, y: u32) -> f32 {
+        self.depth[y as usize * self.width as usize + x as usize]
+    }
+
+    /// All pixels, top row first.
+    pub fn pixels(&self) -> &[[u8; 4]] {
+        &self.color
+    }
+
+    /// The colour buffer as RGB bytes, top row first (what a PNG holds; GL's
+    /// `glReadPixels` would give the rows bottom first).
+    pub fn to_rgb8(&self) -> Vec<u8> {
+        self.color.iter().flat_map(|p| [p[0], p[1], p[2]]).collect()
+    }
+}
+
+/// Checks an image size against baft's limits.
+pub fn check_size(width: u32, height: u32) -> Result<()> {
+    if width == 0 || height == 0 {
+        return Err(Error::Limits(format!(
+            "an image of {width}x{height} pixels has nothing to draw: both sides must be at least 1"
+        )));
+    }
+    if width > MAX_TARGET_SIZE
+        || height > MAX_TARGET_SIZE
+        || u64::from(width) * u64::from(height) > MAX_TARGET_PIXELS
+    {
+        return Err(Error::Limits(format!(
+            "an image of {width}x{height} pixels is larger than baft renders \
+             (at most {MAX_TARGET_SIZE} on a side)"
+        )));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn conversion_rounds_to_nearest() {
+        assert_eq!(to_unorm8(Vec4::new(0.0, 1.0, 0.5, 2.0)), [0, 255, 128, 255]);
+        assert_eq!(to_unorm8(Vec4::splat(100.4 / 255.0)), [100; 4]);
+        assert_eq!(to_unorm8(Vec4::splat(100.6 / 255.0)), [101; 4]);
+    }
+
+    #[test]
+    fn absurd_sizes_are_refused() {
+        assert!(Target::new(0, 10).is_err());
+        assert!(Target::new(100_000, 100_000).is_err());
+        assert!(check_size(16384, 16384).is_ok());
+        assert!(check_size(16385, 1).is_err());
+    }
+}

@@ -1,0 +1,294 @@
+//! The vertex stage (digest §5, figure 10): object coordinates → modelview
+//! → lighting → projection, texture coordinates through the texture matrix;
+//! then primitive assembly into triangles.
+//!
+//! Each output vertex carries its clip coordinates and a flat array of
+//! *varyings*, the attributes the later stages interpolate. Their layout is
+//! chosen once per draw ([`Layout`]) so clipping, setup and rasterization
+//! treat them all alike, whatever the draw enables.
+
+use glam::{Mat3, Mat4, Vec3, Vec4};
+
+use super::state::{DrawState, MAX_TEXTURE_UNITS, Primitive, ShadeModel};
+use crate::light::Shade;
+use crate::transform::normal_matrix;
+
+/// One vertex as `glVertex` gives it, with the current normal, colour and
+/// texture coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Vertex {
+    /// Object coordinates, homogeneous (`glVertex3f` gives w = 1).
+    pub position: Vec4,
+    pub normal: Vec3,
+    /// RGBA in [0, 1]; used when lighting is off.
+    pub color: Vec4,
+    /// (s, t, r, q) for each texture unit.
+    pub texcoords: [Vec4; MAX_TEXTURE_UNITS],
+}
+
+impl Vertex {
+    /// A vertex at `(x, y, z)` with GL's current-state defaults: normal
+    /// (0, 0, 1), white, texture coordinates (0, 0, 0, 1).
+    pub fn new(x: f32, y: f32, z: f32) -> Self {
+        Vertex {
+            position: Vec4::new(x, y, z, 1.0),
+            normal: Vec3::Z,
+            color: Vec4::ONE,
+            texcoords: [Vec4::W; MAX_TEXTURE_UNITS],
+        }
+    }
+
+    /// This vertex with texture coordinates (s, t) on unit 0.
+    pub fn tex(mut self, s: f32, t: f32) -> Self {
+        self.texcoords[0] = Vec4::new(s, t, 0.0, 1.0);
+        self
+    }
+
+    pub fn normal(mut self, n: Vec3) -> Self {
+        self.normal = n;
+        self
+    }
+
+    pub fn color(mut self, c: Vec4) -> Self {
+        self.color = c;
+        self
+    }
+}
+
+/// The most varyings a vertex carries.
+pub(crate) const MAX_VARYINGS: usize = 40;
+
+/// Where each attribute sits in a vertex's varyings, chosen per draw.
+///
+/// The first `interpolated` varyings are interpolated across triangles:
+/// the primary colour (always, at 0), the secondary colour, each texture
+/// unit's (s, t, r, q), and for per-pixel lighting the eye-space normal and
+/// position. After them, for two-sided lighting, the back-face colours,
+/// which clipping carries and setup swaps in for back-facing triangles.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Layout {
+    pub interpolated: usize,
+    pub total: usize,
+    pub secondary: Option<usize>,
+    pub units: usize,
+    pub tex: [usize; MAX_TEXTURE_UNITS],
+    /// Eye-space normal (3) then eye-space position (3).
+    pub normal_eye: Option<usize>,
+    /// Back primary (4) then back secondary (4).
+    pub back: Option<usize>,
+}
+
+pub(crate) const COLOR: usize = 0;
+
+impl Layout {
+    pub fn new(state: &DrawState) -> Layout {
+        let lighting = state.lighting.as_ref();
+        let per_pixel = lighting.is_some() && state.shade_model == ShadeModel::PerPixel;
+        let mut next = 4;
+        let mut take = |n: usize| {
+            let at = next;
+            next += n;
+            at
+        };
+        let secondary = lighting
+            .filter(|l| l.model.separate_specular)
+            .map(|_| take(4));
+        let units = state.textures.len().min(MAX_TEXTURE_UNITS);
+        let mut tex = [0; MAX_TEXTURE_UNITS];
+        for slot in tex.iter_mut().take(units) {
+            *slot = take(4);
+        }
+        let normal_eye = per_pixel.then(|| take(6));
+        let interpolated = take(0);
+        let back = lighting
+            .filter(|l| l.model.two_side && !per_pixel)
+            .map(|_| take(8));
+        let total = take(0);
+        Layout {
+            interpolated,
+            total,
+            secondary,
+            units,
+            tex,
+            normal_eye,
+            back,
+        }
+    }
+}
+
+impl Layout {
+    /// Copies the colour varyings (primary, secondary, back) of `from` to `to`.
+    pub fn copy_colors(&self, from: &[f32; MAX_VARYINGS], to: &mut [f32; MAX_VARYINGS]) {
+        to[COLOR..COLOR + 4].copy_from_slice(&from[COLOR..COLOR + 4]);
+        if let Some(at) = self.secondary {
+            to[at..at + 4].copy_from_slice(&from[at..at + 4]);
+        }
+        if let Some(at) = self.back {
+            to[at..at + 8].copy_from_slice(&from[at..at + 8]);
+        }
+    }
+}
+
+/// A vertex after the vertex stage.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct ClipVertex {
+    pub clip: Vec4,
+    pub var: [f32; MAX_VARYINGS],
+}
+
+/// The vertex stage prepared for one draw: matrices multiplied once.
+pub(crate) struct VertexStage<'s> {
+    state: &'s DrawState,
+    pub layout: Layout,
+    mvp: Mat4,
+    normals: Mat3,
+}
+
+impl<'s> VertexStage<'s> {
+    pub fn new(state: &'s DrawState) -> Self {
+        VertexStage {
+            state,
+            layout: Layout::new(state),
+            mvp: state.projection * state.modelview,
+            normals: normal_matrix(&state.modelview),
+        }
+    }
+
+    pub fn run(&self, v: &Vertex) -> ClipVertex {
+        let s = self.state;
+        let layout = &self.layout;
+        let mut var = [0.0; MAX_VARYINGS];
+        let mut put = |at: usize, value: Vec4, n: usize| {
+            var[at..at + n].copy_from_slice(&value.to_array()[..n]);
+        };
+        match &s.lighting {
+            None => put(COLOR, v.color.clamp(Vec4::ZERO, Vec4::ONE), 4),
+            Some(lighting) => {
+                let eye = s.modelview * v.position;
+                let mut n = self.normals * v.normal;
+                if s.normalize {
+                    n = n.normalize_or_zero();
+                }
+                if let Some(at) = layout.normal_eye {
+                    put(at, n.extend(0.0), 3);
+                    put(at + 3, (eye.truncate() / eye.w).extend(0.0), 3);
+                    put(COLOR, lighting.front.diffuse, 4);
+                } else {
+                    let front = lighting.shade(eye, n, &lighting.front);
+                    put_shade(&mut put, layout, COLOR, layout.secondary, front);
+                    if let Some(at) = layout.back {
+                        let back = lighting.shade(eye, -n, &lighting.back);
+                        put_shade(&mut put, layout, at, Some(at + 4), back);
+                    }
+                }
+            }
+        }
+        for (k, unit) in s.textures.iter().enumerate().take(layout.units) {
+            put(layout.tex[k], unit.matrix * v.texcoords[k], 4);
+        }
+        ClipVertex {
+            clip: self.mvp * v.position,
+            var,
+        }
+    }
+}
+
+fn put_shade(
+    put: &mut impl FnMut(usize, Vec4, usize),
+    layout: &Layout,
+    primary: usize,
+    secondary: Option<usize>,
+    shade: Shade,
+) {
+    put(primary, shade.primary, 4);
+    if let (Some(at), Some(_)) = (secondary, layout.secondary) {
+        put(at, shade.secondary, 4);
+    }
+}
+
+/// Splits a `glBegin`/`glEnd` block of `n` vertices into triangles, calling
+/// `emit([a, b, c], provoking)` with vertex indices in drawing order and the
+/// index of the vertex whose colour flat shading uses (GL 1.5 table 2.11).
+/// Quads and polygons are drawn as the lecture draws them: a quad
+/// `v0 v1 v2 v3` as `(v0, v1, v2)` and `(v0, v2, v3)`, a polygon as a fan
+/// from its first vertex. Incomplete trailing primitives are ignored.
+pub(crate) fn assemble(primitive: Primitive, n: usize, mut emit: impl FnMut([usize; 3], usize)) {
+    match primitive {
+        Primitive::Triangles => {
+            for i in (0..n / 3 * 3).step_by(3) {
+                emit([i, i + 1, i + 2], i + 2);
+            }
+        }
+        Primitive::TriangleStrip => {
+            for i in 0..n.saturating_sub(2) {
+                // Every other triangle is reversed to keep the winding.
+                let tri = if i % 2 == 0 {
+                    [i, i + 1, i + 2]
+                } else {
+                    [i + 1, i, i + 2]
+                };
+                emit(tri, i + 2);
+            }
+        }
+        Primitive::TriangleFan => {
+            for i in 1..n.saturating_sub(1) {
+                emit([0, i, i + 1], i + 1);
+            }
+        }
+        Primitive::Quads => {
+            for i in (0..n / 4 * 4).step_by(4) {
+                emit([i, i + 1, i + 2], i + 3);
+                emit([i, i + 2, i + 3], i + 3);
+            }
+        }
+        Primitive::QuadStrip => {
+            let mut i = 0;
+            while i + 3 < n {
+                // Quad 2i, 2i+1, 2i+3, 2i+2 in polygon order.
+                emit([i, i + 1, i + 3], i + 3);
+                emit([i, i + 3, i + 2], i + 3);
+                i += 2;
+            }
+        }
+        Primitive::Polygon => {
+            if n >= 3 {
+                for i in 1..n - 1 {
+                    emit([0, i, i + 1], 0);
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn triangles(p: Primitive, n: usize) -> Vec<([usize; 3], usize)> {
+        let mut out = Vec::new();
+        assemble(p, n, |t, pv| out.push((t, pv)));
+        out
+    }
+
+    #[test]
+    fn primitives_split_into_consistently_wound_triangles() {
+        assert_eq!(
+            triangles(Primitive::Quads, 9),
+            vec![([0, 1, 2], 3), ([0, 2, 3], 3), ([4, 5, 6], 7), ([4, 6, 7], 7)]
+        );
+        assert_eq!(
+            triangles(Primitive::TriangleStrip, 5),
+            vec![([0, 1, 2], 2), ([2, 1, 3], 3), ([2, 3, 4], 4)]
+        );
+        assert_eq!(
+            triangles(Primitive::Polygon, 5),
+            vec![([0, 1, 2], 0), ([0, 2, 3], 0), ([0, 3, 4], 0)]
+        );
+        assert_eq!(
+            triangles(Primitive::QuadStrip, 6),
+            vec![([0, 1, 3], 3), ([0, 3, 2], 3), ([2, 3, 5], 5), ([2, 5, 4], 5)]
+        );
+        assert_eq!(triangles(Primitive::TriangleFan, 2), vec![]);
+        assert_eq!(triangles(Primitive::Triangles, 7).len(), 2);
+    }
+}

@@ -1,0 +1,248 @@
+//! The scene file format: serde structs that mirror the TOML 1:1.
+//!
+//! Nothing here is validated beyond what the types say; `resolve` checks
+//! values, resolves names and paths, and builds the render-ready scene.
+//! Every table denies unknown keys, so a misspelt key is an error naming
+//! its line. `docs/scene-format.md` documents every key.
+
+use std::collections::BTreeMap;
+
+use serde::Deserialize;
+
+/// A whole scene file.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneFile {
+    pub output: Option<Output>,
+    pub camera: Option<Camera>,
+    pub animation: Option<Animation>,
+    pub lighting: Option<LightModel>,
+    #[serde(default)]
+    pub lights: Vec<Light>,
+    #[serde(default)]
+    pub materials: BTreeMap<String, Material>,
+    #[serde(default)]
+    pub textures: BTreeMap<String, Texture>,
+    #[serde(default)]
+    pub objects: Vec<Object>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Output {
+    pub size: Option<[u32; 2]>,
+    pub background: Option<Vec<f64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Camera {
+    pub perspective: Option<Perspective>,
+    pub frustum: Option<Bounds>,
+    pub ortho: Option<Bounds>,
+    pub look_at: Option<LookAt>,
+    pub transform: Option<Vec<TransformOp>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Perspective {
+    pub fovy: f64,
+    pub aspect: Option<f64>,
+    pub near: f64,
+    pub far: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Bounds {
+    pub left: f64,
+    pub right: f64,
+    pub bottom: f64,
+    pub top: f64,
+    pub near: f64,
+    pub far: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LookAt {
+    pub eye: [f64; 3],
+    pub center: [f64; 3],
+    pub up: Option<[f64; 3]>,
+}
+
+/// One modelview operation, like a `glTranslated`/`glRotated`/`glScaled`/
+/// `glMultMatrixd` call, with an optional rate for animation.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TransformOp {
+    pub translate: Option<[f64; 3]>,
+    pub rotate: Option<f64>,
+    pub axis: Option<[f64; 3]>,
+    pub scale: Option<Scale>,
+    /// 16 numbers, column-major as `glMultMatrixd` takes them.
+    pub matrix: Option<Vec<f64>>,
+    /// Degrees per frame added to `rotate` (the lecture's xSpeed/ySpeed).
+    pub speed: Option<f64>,
+    /// Units per frame added to `translate`.
+    pub velocity: Option<[f64; 3]>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum Scale {
+    Uniform(f64),
+    PerAxis([f64; 3]),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Animation {
+    pub fps: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LightModel {
+    pub ambient: Option<Vec<f64>>,
+    pub local_viewer: Option<bool>,
+    pub two_side: Option<bool>,
+    pub separate_specular: Option<bool>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Light {
+    #[serde(rename = "type")]
+    pub kind: String,
+    pub position: Option<[f64; 3]>,
+    pub direction: Option<[f64; 3]>,
+    pub space: Option<String>,
+    pub ambient: Option<Vec<f64>>,
+    pub diffuse: Option<Vec<f64>>,
+    pub specular: Option<Vec<f64>>,
+    pub attenuation: Option<[f64; 3]>,
+    pub spot_direction: Option<[f64; 3]>,
+    pub spot_exponent: Option<f64>,
+    pub spot_cutoff: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Material {
+    pub ambient: Option<Vec<f64>>,
+    pub diffuse: Option<Vec<f64>>,
+    pub specular: Option<Vec<f64>>,
+    pub emission: Option<Vec<f64>>,
+    pub shininess: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Texture {
+    pub file: Option<String>,
+    pub procedural: Option<String>,
+    pub size: Option<[u32; 2]>,
+    pub format: Option<String>,
+    pub wrap: Option<String>,
+    pub wrap_s: Option<String>,
+    pub wrap_t: Option<String>,
+    pub filter: Option<String>,
+    pub mag_filter: Option<String>,
+    pub min_filter: Option<String>,
+    pub mipmaps: Option<Mipmaps>,
+    pub border_color: Option<Vec<f64>>,
+    pub lod_bias: Option<f64>,
+    pub min_lod: Option<f64>,
+    pub max_lod: Option<f64>,
+    pub base_level: Option<u32>,
+    pub max_level: Option<u32>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum Mipmaps {
+    /// `"box"` or `"none"`.
+    Generated(String),
+    /// Files for levels 1, 2, … in order.
+    Files(Vec<String>),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Object {
+    pub name: Option<String>,
+    pub transform: Option<Vec<TransformOp>>,
+    pub texture: Option<String>,
+    pub texture_env: Option<String>,
+    pub env_color: Option<Vec<f64>>,
+    pub material: Option<String>,
+    pub back_material: Option<String>,
+    pub lighting: Option<bool>,
+    pub color: Option<Vec<f64>>,
+    pub shading: Option<String>,
+    pub normalize: Option<bool>,
+    pub depth_test: Option<bool>,
+    pub depth_func: Option<String>,
+    pub depth_write: Option<bool>,
+    pub cull: Option<String>,
+    pub front_face: Option<String>,
+    pub polygon_offset: Option<[f64; 2]>,
+    pub blend: Option<Blend>,
+    pub alpha_test: Option<AlphaTest>,
+    pub color_mask: Option<[bool; 4]>,
+    pub cube: Option<Cube>,
+    pub blocks: Option<Vec<Block>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Blend {
+    pub src: String,
+    pub dst: String,
+    pub color: Option<Vec<f64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AlphaTest {
+    pub func: String,
+    pub reference: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Cube {
+    pub half: Option<f64>,
+    #[serde(default)]
+    pub faces: BTreeMap<String, CubeFace>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CubeFace {
+    pub texture: Option<String>,
+    pub texcoords: Option<[[f64; 2]; 4]>,
+}
+
+/// A `glBegin` … `glEnd` block.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Block {
+    pub primitive: String,
+    pub texture: Option<String>,
+    pub color: Option<Vec<f64>>,
+    pub normal: Option<[f64; 3]>,
+    pub texcoord: Option<Vec<f64>>,
+    pub vertices: Vec<BlockVertex>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BlockVertex {
+    pub position: Vec<f64>,
+    pub texcoord: Option<Vec<f64>>,
+    pub normal: Option<[f64; 3]>,
+    pub color: Option<Vec<f64>>,
+}

@@ -1,0 +1,960 @@
+//! Resolve: a parsed scene file checked value by value and turned into a
+//! render-ready [`Scene`].
+//!
+//! Every error names the file, the line and the key path of the value at
+//! fault, in one sentence. Numbers must be finite (TOML allows `nan` and
+//! `inf`; a scene may not), names must be defined, files must load, sizes
+//! must be within the limits, and state that GL leaves undefined (DECAL on
+//! a luminance texture) or that would silently disable texturing (a mipmap
+//! filter on a texture without mipmaps) is refused.
+
+use std::collections::{BTreeMap, HashMap};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use glam::{DVec3, Mat4, Vec4};
+
+use super::format as f;
+use super::source::{KeyPath, Source};
+use super::{
+    Camera, LightSpace, Object, ObjectDraw, Op, Projection, Scene, SceneLight, SceneTexture,
+};
+use crate::error::{Error, Result};
+use crate::light::{Light, LightModel, Material};
+use crate::mesh::shapes::CubeFace;
+use crate::pipeline::{
+    AlphaTest, Blend, BlendFactor, CompareFunc, CullFace, DepthState, DrawState, FrontFace,
+    PolygonOffset, Primitive, ShadeModel, TexEnv, TexEnvMode, Vertex, check_size,
+};
+use crate::texture::{
+    Format, MagFilter, MinFilter, RowOrder, Sampler, SamplerParams, TexImage, Texture, Wrap,
+    load_image, procedural,
+};
+
+pub(super) fn resolve(text: &str, path: &Path) -> Result<Scene> {
+    let src = Source { file: path, text };
+    let file = parse(&src)?;
+    let dir = path.parent().unwrap_or(Path::new("")).to_path_buf();
+    Resolver {
+        src,
+        dir,
+        images: HashMap::new(),
+        textures: BTreeMap::new(),
+        materials: BTreeMap::new(),
+    }
+    .scene(file)
+}
+
+/// Deserializes the file, mapping serde's errors to file, line and key.
+fn parse(src: &Source<'_>) -> Result<f::SceneFile> {
+    let located = |message: String, span: Option<std::ops::Range<usize>>, key: KeyPath| {
+        let mut e = src.error(&key, message);
+        if let (Error::Scene { location, .. }, Some(span)) = (&mut e, span) {
+            location.line = Some(src.line_of(span.start));
+        }
+        e
+    };
+    let de = toml::Deserializer::parse(src.text)
+        .map_err(|e| located(clean(e.message()), e.span(), KeyPath::root()))?;
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let key = KeyPath::from_serde(e.path());
+        let inner = e.into_inner();
+        located(clean(inner.message()), inner.span(), key)
+    })
+}
+
+/// serde's messages, with the vocabulary of a scene file.
+fn clean(message: &str) -> String {
+    message
+        .trim()
+        .replace("unknown field", "unknown key")
+        .replace("missing field", "missing key")
+        .replace("data did not match any variant of untagged enum Scale", "expected a number or [x, y, z]")
+        .replace(
+            "data did not match any variant of untagged enum Mipmaps",
+            "expected \"box\", \"none\" or a list of image files for levels 1, 2, …",
+        )
+}
+
+struct Resolver<'a> {
+    src: Source<'a>,
+    dir: PathBuf,
+    /// Decoded images by path, so a file used twice is read once.
+    images: HashMap<PathBuf, (TexImage, Format)>,
+    textures: BTreeMap<String, SceneTexture>,
+    materials: BTreeMap<String, Material>,
+}
+
+impl Resolver<'_> {
+    fn err(&self, at: &KeyPath, message: impl Into<String>) -> Error {
+        self.src.error(at, message)
+    }
+
+    fn scene(mut self, file: f::SceneFile) -> Result<Scene> {
+        let root = KeyPath::root();
+        let (size, background) = self.output(file.output.as_ref(), &root.key("output"))?;
+        let camera = match &file.camera {
+            Some(c) => self.camera(c, &root.key("camera"))?,
+            None => Camera {
+                projection: Projection::Identity,
+                view: Vec::new(),
+            },
+        };
+        let fps = match file.animation.as_ref().and_then(|a| a.fps) {
+            None => 30.0,
+            Some(fps) => {
+                let at = root.key("animation").key("fps");
+                let fps = self.finite(&at, fps)?;
+                if fps <= 0.0 {
+                    return Err(self.err(&at, "fps must be positive"));
+                }
+                fps
+            }
+        };
+        let light_model = self.light_model(file.lighting.as_ref(), &root.key("lighting"))?;
+        let lights = file
+            .lights
+            .iter()
+            .enumerate()
+            .map(|(i, l)| self.light(l, &root.key("lights").index(i)))
+            .collect::<Result<Vec<_>>>()?;
+        if lights.len() > crate::light::MAX_LIGHTS {
+            return Err(self.err(
+                &root.key("lights").index(crate::light::MAX_LIGHTS),
+                format!("a scene has at most {} lights", crate::light::MAX_LIGHTS),
+            ));
+        }
+        for (name, m) in &file.materials {
+            let material = self.material(m, &root.key("materials").key(name))?;
+            self.materials.insert(name.clone(), material);
+        }
+        for (name, t) in &file.textures {
+            let texture = self.texture(name, t, &root.key("textures").key(name))?;
+            self.textures.insert(name.clone(), texture);
+        }
+        if file.objects.is_empty() {
+            return Err(self.err(
+                &root,
+                "the scene has no objects to draw: add an [[objects]] table with a cube or blocks",
+            ));
+        }
+        let objects = file
+            .objects
+            .iter()
+            .enumerate()
+            .map(|(i, o)| self.object(o, !lights.is_empty(), &root.key("objects").index(i)))
+            .collect::<Result<Vec<_>>>()?;
+        Ok(Scene {
+            file: self.src.file.to_path_buf(),
+            size,
+            background,
+            camera,
+            light_model,
+            lights,
+            objects,
+            fps,
+        })
+    }
+
+    // ---- values ----------------------------------------------------------
+
+    fn finite(&self, at: &KeyPath, v: f64) -> Result<f64> {
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(self.err(at, format!("must be a finite number, not {v}")))
+        }
+    }
+
+    fn vec3(&self, at: &KeyPath, v: [f64; 3]) -> Result<DVec3> {
+        for (i, x) in v.iter().enumerate() {
+            self.finite(&at.index(i), *x)?;
+        }
+        Ok(DVec3::from_array(v))
+    }
+
+    fn f32(&self, at: &KeyPath, v: f64) -> Result<f32> {
+        let v = self.finite(at, v)?;
+        if v.abs() > f64::from(f32::MAX) {
+            return Err(self.err(at, format!("{v} is too large")));
+        }
+        Ok(v as f32)
+    }
+
+    /// Between `min` and `max` numbers, padded from `default` (x, y, z, w).
+    fn vector(&self, at: &KeyPath, v: &[f64], min: usize, default: Vec4, what: &str) -> Result<Vec4> {
+        if v.len() < min || v.len() > 4 {
+            return Err(self.err(
+                at,
+                format!("{what} needs {min} to 4 numbers, not {}", v.len()),
+            ));
+        }
+        let mut out = default.to_array();
+        for (i, x) in v.iter().enumerate() {
+            out[i] = self.f32(&at.index(i), *x)?;
+        }
+        Ok(Vec4::from_array(out))
+    }
+
+    /// An RGB or RGBA colour (alpha 1 if not given).
+    fn color(&self, at: &KeyPath, v: &[f64]) -> Result<Vec4> {
+        if v.len() != 3 && v.len() != 4 {
+            return Err(self.err(
+                at,
+                format!("a colour is [r, g, b] or [r, g, b, a], not {} numbers", v.len()),
+            ));
+        }
+        self.vector(at, v, 3, Vec4::ONE, "a colour")
+    }
+
+    fn opt_color(&self, at: &KeyPath, v: Option<&Vec<f64>>, default: Vec4) -> Result<Vec4> {
+        v.map_or(Ok(default), |v| self.color(at, v))
+    }
+
+    fn named<T>(
+        &self,
+        at: &KeyPath,
+        name: &str,
+        parse: impl Fn(&str) -> Option<T>,
+        names: &[&str],
+        what: &str,
+    ) -> Result<T> {
+        parse(name).ok_or_else(|| {
+            self.err(
+                at,
+                format!("unknown {what} `{name}`; expected one of {}", names.join(", ")),
+            )
+        })
+    }
+
+    // ---- output, camera, animation ---------------------------------------
+
+    fn output(&self, o: Option<&f::Output>, at: &KeyPath) -> Result<((u32, u32), Vec4)> {
+        let size = match o.and_then(|o| o.size) {
+            None => (640, 480),
+            Some([w, h]) => {
+                check_size(w, h).map_err(|e| self.err(&at.key("size"), e.to_string()))?;
+                (w, h)
+            }
+        };
+        let background = self.opt_color(
+            &at.key("background"),
+            o.and_then(|o| o.background.as_ref()),
+            Vec4::new(0.0, 0.0, 0.0, 1.0),
+        )?;
+        Ok((size, background))
+    }
+
+    fn camera(&self, c: &f::Camera, at: &KeyPath) -> Result<Camera> {
+        let given = [c.perspective.is_some(), c.frustum.is_some(), c.ortho.is_some()];
+        if given.iter().filter(|g| **g).count() > 1 {
+            return Err(self.err(
+                at,
+                "give one projection: perspective, frustum or ortho",
+            ));
+        }
+        let projection = if let Some(p) = &c.perspective {
+            let at = at.key("perspective");
+            let fovy = self.finite(&at.key("fovy"), p.fovy)?;
+            if !(fovy > 0.0 && fovy < 180.0) {
+                return Err(self.err(&at.key("fovy"), "fovy must be between 0 and 180 degrees"));
+            }
+            let aspect = match p.aspect {
+                Some(a) if !(self.finite(&at.key("aspect"), a)? > 0.0) => {
+                    return Err(self.err(&at.key("aspect"), "aspect must be positive"));
+                }
+                a => a,
+            };
+            let (near, far) = self.near_far(&at, p.near, p.far, true)?;
+            Projection::Perspective {
+                fovy,
+                aspect,
+                near,
+                far,
+            }
+        } else if let Some(b) = &c.frustum {
+            Projection::Frustum(self.bounds(b, &at.key("frustum"), true)?)
+        } else if let Some(b) = &c.ortho {
+            Projection::Ortho(self.bounds(b, &at.key("ortho"), false)?)
+        } else {
+            Projection::Identity
+        };
+        let mut view = Vec::new();
+        if let Some(l) = &c.look_at {
+            let at = at.key("look_at");
+            let eye = self.vec3(&at.key("eye"), l.eye)?;
+            let center = self.vec3(&at.key("center"), l.center)?;
+            let up = self.vec3(&at.key("up"), l.up.unwrap_or([0.0, 1.0, 0.0]))?;
+            let op = Op::LookAt { eye, center, up };
+            op.matrix(0.0).map_err(|e| self.err(&at, e.to_string()))?;
+            view.push(op);
+        }
+        if let Some(ops) = &c.transform {
+            view.extend(self.ops(ops, &at.key("transform"))?);
+        }
+        Ok(Camera { projection, view })
+    }
+
+    fn near_far(&self, at: &KeyPath, near: f64, far: f64, positive: bool) -> Result<(f64, f64)> {
+        let near = self.finite(&at.key("near"), near)?;
+        let far = self.finite(&at.key("far"), far)?;
+        if positive && near <= 0.0 {
+            return Err(self.err(&at.key("near"), "near must be positive for a perspective"));
+        }
+        if near == far {
+            return Err(self.err(&at.key("far"), "far must differ from near"));
+        }
+        Ok((near, far))
+    }
+
+    fn bounds(&self, b: &f::Bounds, at: &KeyPath, perspective: bool) -> Result<[f64; 6]> {
+        let l = self.finite(&at.key("left"), b.left)?;
+        let r = self.finite(&at.key("right"), b.right)?;
+        let bo = self.finite(&at.key("bottom"), b.bottom)?;
+        let t = self.finite(&at.key("top"), b.top)?;
+        if l == r {
+            return Err(self.err(&at.key("right"), "right must differ from left"));
+        }
+        if bo == t {
+            return Err(self.err(&at.key("top"), "top must differ from bottom"));
+        }
+        let (n, fa) = self.near_far(at, b.near, b.far, perspective)?;
+        if perspective && fa <= 0.0 {
+            return Err(self.err(&at.key("far"), "far must be positive for a frustum"));
+        }
+        Ok([l, r, bo, t, n, fa])
+    }
+
+    fn ops(&self, ops: &[f::TransformOp], at: &KeyPath) -> Result<Vec<Op>> {
+        ops.iter()
+            .enumerate()
+            .map(|(i, op)| self.op(op, &at.index(i)))
+            .collect()
+    }
+
+    fn op(&self, op: &f::TransformOp, at: &KeyPath) -> Result<Op> {
+        let kinds = [
+            op.translate.is_some(),
+            op.rotate.is_some(),
+            op.scale.is_some(),
+            op.matrix.is_some(),
+        ];
+        if kinds.iter().filter(|k| **k).count() != 1 {
+            return Err(self.err(
+                at,
+                "each transform step is exactly one of translate, rotate, scale or matrix",
+            ));
+        }
+        let misplaced = |key: &str| self.err(&at.key(key), format!("`{key}` does not apply here"));
+        if op.axis.is_some() && op.rotate.is_none() {
+            return Err(misplaced("axis"));
+        }
+        if op.speed.is_some() && op.rotate.is_none() {
+            return Err(misplaced("speed"));
+        }
+        if op.velocity.is_some() && op.translate.is_none() {
+            return Err(misplaced("velocity"));
+        }
+        if let Some(t) = op.translate {
+            let by = self.vec3(&at.key("translate"), t)?;
+            let velocity = match op.velocity {
+                Some(v) => self.vec3(&at.key("velocity"), v)?,
+                None => DVec3::ZERO,
+            };
+            return Ok(Op::Translate { by, velocity });
+        }
+        if let Some(r) = op.rotate {
+            let degrees = self.finite(&at.key("rotate"), r)?;
+            let Some(axis) = op.axis else {
+                return Err(self.err(&at.key("rotate"), "a rotation needs an `axis = [x, y, z]`"));
+            };
+            let axis = self.vec3(&at.key("axis"), axis)?;
+            if axis == DVec3::ZERO {
+                return Err(self.err(&at.key("axis"), "the rotation axis cannot be [0, 0, 0]"));
+            }
+            let speed = match op.speed {
+                Some(s) => self.finite(&at.key("speed"), s)?,
+                None => 0.0,
+            };
+            return Ok(Op::Rotate {
+                degrees,
+                axis,
+                speed,
+            });
+        }
+        if let Some(s) = &op.scale {
+            let at = at.key("scale");
+            let v = match *s {
+                f::Scale::Uniform(k) => DVec3::splat(self.finite(&at, k)?),
+                f::Scale::PerAxis(v) => self.vec3(&at, v)?,
+            };
+            return Ok(Op::Scale(v));
+        }
+        let m = op.matrix.as_ref().expect("one kind is present");
+        let at = at.key("matrix");
+        if m.len() != 16 {
+            return Err(self.err(
+                &at,
+                format!("a matrix is 16 numbers (column-major), not {}", m.len()),
+            ));
+        }
+        let mut cols = [0.0f32; 16];
+        for (i, v) in m.iter().enumerate() {
+            cols[i] = self.f32(&at.index(i), *v)?;
+        }
+        Ok(Op::Matrix(Mat4::from_cols_array(&cols)))
+    }
+
+    // ---- lighting ----------------------------------------------------------
+
+    fn light_model(&self, m: Option<&f::LightModel>, at: &KeyPath) -> Result<LightModel> {
+        let d = LightModel::default();
+        let Some(m) = m else { return Ok(d) };
+        Ok(LightModel {
+            ambient: self.opt_color(&at.key("ambient"), m.ambient.as_ref(), d.ambient)?,
+            local_viewer: m.local_viewer.unwrap_or(d.local_viewer),
+            two_side: m.two_side.unwrap_or(d.two_side),
+            separate_specular: m.separate_specular.unwrap_or(d.separate_specular),
+        })
+    }
+
+    fn light(&self, l: &f::Light, at: &KeyPath) -> Result<SceneLight> {
+        let kind_at = at.key("type");
+        let point_like = match l.kind.as_str() {
+            "directional" => false,
+            "point" | "spot" => true,
+            other => {
+                return Err(self.err(
+                    &kind_at,
+                    format!("unknown light type `{other}`; expected one of directional, point, spot"),
+                ));
+            }
+        };
+        let position = if point_like {
+            if l.direction.is_some() {
+                return Err(self.err(
+                    &at.key("direction"),
+                    "a point or spot light has a position, not a direction (spot lights aim with spot_direction)",
+                ));
+            }
+            let Some(p) = l.position else {
+                return Err(self.err(at, format!("a {} light needs a `position`", l.kind)));
+            };
+            self.vec3(&at.key("position"), p)?.as_vec3().extend(1.0)
+        } else {
+            if l.position.is_some() {
+                return Err(self.err(
+                    &at.key("position"),
+                    "a directional light has a `direction` (towards the light), not a position",
+                ));
+            }
+            let Some(d) = l.direction else {
+                return Err(self.err(at, "a directional light needs a `direction` towards the light"));
+            };
+            let d = self.vec3(&at.key("direction"), d)?;
+            if d == DVec3::ZERO {
+                return Err(self.err(&at.key("direction"), "the direction cannot be [0, 0, 0]"));
+            }
+            d.as_vec3().extend(0.0)
+        };
+        let spot = l.kind == "spot";
+        for (key, given) in [
+            ("spot_direction", l.spot_direction.is_some()),
+            ("spot_exponent", l.spot_exponent.is_some()),
+            ("spot_cutoff", l.spot_cutoff.is_some()),
+        ] {
+            if given && !spot {
+                return Err(self.err(&at.key(key), format!("`{key}` applies to spot lights only")));
+            }
+        }
+        let white = Vec4::ONE;
+        let mut light = Light {
+            ambient: self.opt_color(&at.key("ambient"), l.ambient.as_ref(), Vec4::new(0.0, 0.0, 0.0, 1.0))?,
+            diffuse: self.opt_color(&at.key("diffuse"), l.diffuse.as_ref(), white)?,
+            specular: self.opt_color(&at.key("specular"), l.specular.as_ref(), white)?,
+            position,
+            ..Light::DEFAULT
+        };
+        if let Some(a) = l.attenuation {
+            let v = self.vec3(&at.key("attenuation"), a)?;
+            if v.min_element() < 0.0 || v == DVec3::ZERO {
+                return Err(self.err(
+                    &at.key("attenuation"),
+                    "attenuation factors must be non-negative and not all zero",
+                ));
+            }
+            light.attenuation = v.as_vec3().to_array();
+        }
+        if spot {
+            let d = self.vec3(&at.key("spot_direction"), l.spot_direction.unwrap_or([0.0, 0.0, -1.0]))?;
+            light.spot_direction = d.as_vec3();
+            if let Some(e) = l.spot_exponent {
+                let e = self.f32(&at.key("spot_exponent"), e)?;
+                if !(0.0..=128.0).contains(&e) {
+                    return Err(self.err(&at.key("spot_exponent"), "spot_exponent must be in [0, 128]"));
+                }
+                light.spot_exponent = e;
+            }
+            let cutoff = self.f32(&at.key("spot_cutoff"), l.spot_cutoff.unwrap_or(45.0))?;
+            if !(0.0..=90.0).contains(&cutoff) {
+                return Err(self.err(&at.key("spot_cutoff"), "spot_cutoff must be in [0, 90] degrees"));
+            }
+            light.spot_cutoff = cutoff;
+        }
+        let space = match l.space.as_deref() {
+            None | Some("world") => LightSpace::World,
+            Some("eye") => LightSpace::Eye,
+            Some(other) => {
+                return Err(self.err(
+                    &at.key("space"),
+                    format!("unknown light space `{other}`; expected world or eye"),
+                ));
+            }
+        };
+        Ok(SceneLight { light, space })
+    }
+
+    fn material(&self, m: &f::Material, at: &KeyPath) -> Result<Material> {
+        let d = Material::default();
+        let shininess = match m.shininess {
+            None => d.shininess,
+            Some(s) => {
+                let s = self.f32(&at.key("shininess"), s)?;
+                if !(0.0..=128.0).contains(&s) {
+                    return Err(self.err(&at.key("shininess"), "shininess must be in [0, 128]"));
+                }
+                s
+            }
+        };
+        Ok(Material {
+            ambient: self.opt_color(&at.key("ambient"), m.ambient.as_ref(), d.ambient)?,
+            diffuse: self.opt_color(&at.key("diffuse"), m.diffuse.as_ref(), d.diffuse)?,
+            specular: self.opt_color(&at.key("specular"), m.specular.as_ref(), d.specular)?,
+            emission: self.opt_color(&at.key("emission"), m.emission.as_ref(), d.emission)?,
+            shininess,
+        })
+    }
+
+    // ---- textures ----------------------------------------------------------
+
+    fn load(&mut self, at: &KeyPath, file: &str) -> Result<(TexImage, Format)> {
+        let path = self.dir.join(file);
+        if let Some(hit) = self.images.get(&path) {
+            return Ok(hit.clone());
+        }
+        let loaded = load_image(&path, RowOrder::BottomUp).map_err(|e| {
+            let reason = match &e {
+                Error::Io { source, .. } if source.kind() == std::io::ErrorKind::NotFound => {
+                    "no such file".to_string()
+                }
+                Error::Io { source, .. } => source.to_string(),
+                Error::Image { message, .. } => message.clone(),
+                other => other.to_string(),
+            };
+            self.err(at, format!("cannot load image {}: {reason}", path.display()))
+        })?;
+        self.images.insert(path, loaded.clone());
+        Ok(loaded)
+    }
+
+    fn texture(&mut self, name: &str, t: &f::Texture, at: &KeyPath) -> Result<SceneTexture> {
+        let (level0, natural) = match (&t.file, &t.procedural) {
+            (Some(_), Some(_)) => {
+                return Err(self.err(at, "a texture has either `file` or `procedural`, not both"));
+            }
+            (None, None) => {
+                return Err(self.err(at, "a texture needs a `file` or a `procedural` source"));
+            }
+            (Some(file), None) => {
+                if t.size.is_some() {
+                    return Err(self.err(&at.key("size"), "`size` applies to procedural textures only"));
+                }
+                self.load(&at.key("file"), file)?
+            }
+            (None, Some(kind)) => {
+                let size_at = at.key("size");
+                let (w, h) = match t.size {
+                    Some([w, h]) => {
+                        crate::texture::TexImage::filled(w, h, [0; 4])
+                            .map_err(|e| self.err(&size_at, e.to_string()))?;
+                        (w, h)
+                    }
+                    None => (64, 64),
+                };
+                let image = match kind.as_str() {
+                    "checkerboard" => procedural::checkerboard_sized(w, h),
+                    "fake_sphere" => procedural::fake_sphere(w, h),
+                    other => {
+                        return Err(self.err(
+                            &at.key("procedural"),
+                            format!(
+                                "unknown procedural texture `{other}`; expected checkerboard or fake_sphere"
+                            ),
+                        ));
+                    }
+                }
+                .map_err(|e| self.err(&size_at, e.to_string()))?;
+                (image, Format::Rgb)
+            }
+        };
+        let format = match &t.format {
+            None => natural,
+            Some(name) => self.named(&at.key("format"), name, Format::parse, Format::NAMES, "texture format")?,
+        };
+        let sampler = self.sampler(t, at)?;
+        let mut texture = Texture::new(format, level0);
+        let needs = sampler.min_filter.uses_mipmaps();
+        match &t.mipmaps {
+            None if needs => texture = texture.with_box_mipmaps(),
+            None => {}
+            Some(f::Mipmaps::Generated(kind)) => match kind.as_str() {
+                "box" => texture = texture.with_box_mipmaps(),
+                "none" => {}
+                other => {
+                    return Err(self.err(
+                        &at.key("mipmaps"),
+                        format!("unknown mipmaps `{other}`; expected \"box\", \"none\" or a list of files"),
+                    ));
+                }
+            },
+            Some(f::Mipmaps::Files(files)) => {
+                let mut levels = vec![texture.levels()[0].clone()];
+                for (i, file) in files.iter().enumerate() {
+                    levels.push(self.load(&at.key("mipmaps").index(i), file)?.0);
+                }
+                texture = Texture::from_levels(format, levels)
+                    .map_err(|e| self.err(&at.key("mipmaps"), e.to_string()))?;
+            }
+        }
+        if Sampler::new(&texture, &sampler, 0.0).is_none() {
+            let (w, h) = (texture.width(), texture.height());
+            let message = if sampler.base_level as usize >= texture.levels().len() {
+                format!("base_level {} is beyond the texture's {} levels", sampler.base_level, texture.levels().len())
+            } else if needs {
+                format!(
+                    "min_filter needs mip levels down to 1x1 from {w}x{h}, but the texture has {}: \
+                     give mipmaps = \"box\", more level files, or a max_level",
+                    texture.levels().len()
+                )
+            } else {
+                "the texture is incomplete".to_string()
+            };
+            return Err(self.err(at, message));
+        }
+        Ok(SceneTexture {
+            name: name.to_string(),
+            texture: Arc::new(texture),
+            sampler,
+        })
+    }
+
+    fn sampler(&self, t: &f::Texture, at: &KeyPath) -> Result<SamplerParams> {
+        let d = SamplerParams::default();
+        let wrap = |key: &str, v: &Option<String>, fallback: Wrap| -> Result<Wrap> {
+            v.as_ref().map_or(Ok(fallback), |name| {
+                self.named(&at.key(key), name, Wrap::parse, Wrap::NAMES, "wrap mode")
+            })
+        };
+        let both = wrap("wrap", &t.wrap, d.wrap_s)?;
+        if t.wrap.is_some() && (t.wrap_s.is_some() || t.wrap_t.is_some()) {
+            return Err(self.err(&at.key("wrap"), "give `wrap` for both, or `wrap_s` and `wrap_t`, not both"));
+        }
+        if t.filter.is_some() && (t.mag_filter.is_some() || t.min_filter.is_some()) {
+            return Err(self.err(
+                &at.key("filter"),
+                "give `filter` for both, or `mag_filter` and `min_filter`, not both",
+            ));
+        }
+        let (mut mag, mut min) = (d.mag_filter, d.min_filter);
+        if let Some(name) = &t.filter {
+            mag = self.named(&at.key("filter"), name, MagFilter::parse, MagFilter::NAMES, "filter")?;
+            min = match mag {
+                MagFilter::Nearest => MinFilter::Nearest,
+                MagFilter::Linear => MinFilter::Linear,
+            };
+        }
+        if let Some(name) = &t.mag_filter {
+            mag = self.named(&at.key("mag_filter"), name, MagFilter::parse, MagFilter::NAMES, "magnification filter")?;
+        }
+        if let Some(name) = &t.min_filter {
+            min = self.named(&at.key("min_filter"), name, MinFilter::parse, MinFilter::NAMES, "minification filter")?;
+        }
+        let lod = |key: &str, v: Option<f64>, fallback: f32| -> Result<f32> {
+            v.map_or(Ok(fallback), |v| self.f32(&at.key(key), v))
+        };
+        let border = self.opt_color(&at.key("border_color"), t.border_color.as_ref(), Vec4::ZERO)?;
+        let params = SamplerParams {
+            wrap_s: wrap("wrap_s", &t.wrap_s, both)?,
+            wrap_t: wrap("wrap_t", &t.wrap_t, both)?,
+            mag_filter: mag,
+            min_filter: min,
+            border_color: border.to_array(),
+            lod_bias: lod("lod_bias", t.lod_bias, d.lod_bias)?,
+            min_lod: lod("min_lod", t.min_lod, d.min_lod)?,
+            max_lod: lod("max_lod", t.max_lod, d.max_lod)?,
+            base_level: t.base_level.unwrap_or(d.base_level),
+            max_level: t.max_level.unwrap_or(d.max_level),
+        };
+        if params.base_level > params.max_level {
+            return Err(self.err(&at.key("base_level"), "base_level must not exceed max_level"));
+        }
+        if params.min_lod > params.max_lod {
+            return Err(self.err(&at.key("min_lod"), "min_lod must not exceed max_lod"));
+        }
+        Ok(params)
+    }
+
+    fn texture_ref(&self, at: &KeyPath, name: &str) -> Result<SceneTexture> {
+        self.textures.get(name).cloned().ok_or_else(|| {
+            let defined: Vec<&str> = self.textures.keys().map(String::as_str).collect();
+            let list = if defined.is_empty() {
+                "the scene defines no [textures]".to_string()
+            } else {
+                format!("defined: {}", defined.join(", "))
+            };
+            self.err(at, format!("no texture named `{name}` ({list})"))
+        })
+    }
+
+    // ---- objects -----------------------------------------------------------
+
+    fn object(&self, o: &f::Object, scene_lit: bool, at: &KeyPath) -> Result<Object> {
+        let mut state = DrawState::new(1, 1);
+        fn name_of<'o>(at: &KeyPath, key: &str, v: &'o Option<String>) -> Option<(KeyPath, &'o str)> {
+            v.as_ref().map(|n| (at.key(key), n.as_str()))
+        }
+        if let Some((k, n)) = name_of(at, "shading", &o.shading) {
+            state.shade_model = self.named(&k, n, ShadeModel::parse, ShadeModel::NAMES, "shading")?;
+        }
+        state.normalize = o.normalize.unwrap_or(true);
+        state.depth = DepthState {
+            test: o.depth_test.unwrap_or(true),
+            func: match name_of(at, "depth_func", &o.depth_func) {
+                Some((k, n)) => self.named(&k, n, CompareFunc::parse, CompareFunc::NAMES, "depth function")?,
+                None => CompareFunc::Less,
+            },
+            write: o.depth_write.unwrap_or(true),
+        };
+        state.cull = match name_of(at, "cull", &o.cull) {
+            None => None,
+            Some((_, "none")) => None,
+            Some((k, n)) => Some(self.named(&k, n, CullFace::parse, CullFace::NAMES, "cull mode (or none)")?),
+        };
+        if let Some((k, n)) = name_of(at, "front_face", &o.front_face) {
+            state.front_face = self.named(&k, n, FrontFace::parse, FrontFace::NAMES, "front face")?;
+        }
+        if let Some([factor, units]) = o.polygon_offset {
+            let k = at.key("polygon_offset");
+            state.polygon_offset = Some(PolygonOffset {
+                factor: self.f32(&k.index(0), factor)?,
+                units: self.f32(&k.index(1), units)?,
+            });
+        }
+        if let Some(b) = &o.blend {
+            let k = at.key("blend");
+            state.blend = Some(Blend {
+                src: self.named(&k.key("src"), &b.src, BlendFactor::parse, BlendFactor::NAMES, "blend factor")?,
+                dst: self.named(&k.key("dst"), &b.dst, BlendFactor::parse, BlendFactor::NAMES, "blend factor")?,
+                color: self.opt_color(&k.key("color"), b.color.as_ref(), Vec4::ZERO)?,
+            });
+        }
+        if let Some(a) = &o.alpha_test {
+            let k = at.key("alpha_test");
+            state.alpha_test = Some(AlphaTest {
+                func: self.named(&k.key("func"), &a.func, CompareFunc::parse, CompareFunc::NAMES, "alpha function")?,
+                reference: self.f32(&k.key("reference"), a.reference)?,
+            });
+        }
+        if let Some(mask) = o.color_mask {
+            state.color_mask = mask;
+        }
+        let mut env = TexEnv::default();
+        if let Some((k, n)) = name_of(at, "texture_env", &o.texture_env) {
+            env.mode = self.named(&k, n, TexEnvMode::parse, TexEnvMode::NAMES, "texture environment")?;
+        }
+        env.color = self.opt_color(&at.key("env_color"), o.env_color.as_ref(), Vec4::ZERO)?;
+        let material = |key: &str, v: &Option<String>| -> Result<Material> {
+            match v {
+                None => Ok(Material::default()),
+                Some(n) => self.materials.get(n).copied().ok_or_else(|| {
+                    let defined: Vec<&str> = self.materials.keys().map(String::as_str).collect();
+                    self.err(
+                        &at.key(key),
+                        format!("no material named `{n}` (defined: {})", defined.join(", ")),
+                    )
+                }),
+            }
+        };
+        let front = material("material", &o.material)?;
+        let back = if o.back_material.is_some() {
+            material("back_material", &o.back_material)?
+        } else {
+            front
+        };
+        let transform = match &o.transform {
+            Some(ops) => self.ops(ops, &at.key("transform"))?,
+            None => Vec::new(),
+        };
+        let color = self.opt_color(&at.key("color"), o.color.as_ref(), Vec4::ONE)?;
+        let texture = match &o.texture {
+            Some(n) => Some(self.texture_ref(&at.key("texture"), n)?),
+            None => None,
+        };
+        let draws = match (&o.cube, &o.blocks) {
+            (Some(_), Some(_)) => {
+                return Err(self.err(at, "an object has either a `cube` or `blocks`, not both"));
+            }
+            (None, None) => {
+                return Err(self.err(at, "an object needs a `cube` or `blocks` to draw"));
+            }
+            (Some(c), None) => self.cube(c, texture.as_ref(), color, &at.key("cube"))?,
+            (None, Some(blocks)) => blocks
+                .iter()
+                .enumerate()
+                .map(|(i, b)| self.block(b, texture.as_ref(), color, &at.key("blocks").index(i)))
+                .collect::<Result<Vec<_>>>()?,
+        };
+        for d in &draws {
+            if let (Some(t), TexEnvMode::Decal) = (&d.texture, env.mode) {
+                if !matches!(t.texture.format(), Format::Rgb | Format::Rgba) {
+                    return Err(self.err(
+                        &at.key("texture_env"),
+                        format!(
+                            "DECAL is undefined for the {:?} texture `{}` (GL 1.5 table 3.22): \
+                             it needs an RGB or RGBA texture",
+                            t.texture.format(),
+                            t.name
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(Object {
+            name: o.name.clone(),
+            transform,
+            state,
+            lit: o.lighting.unwrap_or(scene_lit),
+            env,
+            front,
+            back,
+            draws,
+        })
+    }
+
+    fn cube(
+        &self,
+        c: &f::Cube,
+        texture: Option<&SceneTexture>,
+        color: Vec4,
+        at: &KeyPath,
+    ) -> Result<Vec<ObjectDraw>> {
+        let half = match c.half {
+            None => 1.0,
+            Some(h) => {
+                let h = self.f32(&at.key("half"), h)?;
+                if h <= 0.0 {
+                    return Err(self.err(&at.key("half"), "half must be positive"));
+                }
+                h
+            }
+        };
+        for name in c.faces.keys() {
+            if CubeFace::parse(name).is_none() {
+                return Err(self.err(
+                    &at.key("faces").key(name),
+                    format!("unknown cube face `{name}`; expected one of {}", CubeFace::NAMES.join(", ")),
+                ));
+            }
+        }
+        CubeFace::ALL
+            .iter()
+            .zip(CubeFace::NAMES)
+            .map(|(&face, name)| {
+                let spec = c.faces.get(*name);
+                let fat = at.key("faces").key(name);
+                let texture = match spec.and_then(|s| s.texture.as_ref()) {
+                    Some(n) => Some(self.texture_ref(&fat.key("texture"), n)?),
+                    None => texture.cloned(),
+                };
+                let mut texcoords = face.texcoords();
+                if let Some(tc) = spec.and_then(|s| s.texcoords) {
+                    for (k, st) in tc.iter().enumerate() {
+                        let tat = fat.key("texcoords").index(k);
+                        texcoords[k] = glam::Vec2::new(self.f32(&tat.index(0), st[0])?, self.f32(&tat.index(1), st[1])?);
+                    }
+                }
+                let vertices = face
+                    .corners(half)
+                    .iter()
+                    .zip(texcoords)
+                    .map(|(p, st)| Vertex::new(p.x, p.y, p.z).tex(st.x, st.y).normal(face.normal()).color(color))
+                    .collect();
+                Ok(ObjectDraw {
+                    primitive: Primitive::Quads,
+                    texture,
+                    vertices,
+                })
+            })
+            .collect()
+    }
+
+    fn block(
+        &self,
+        b: &f::Block,
+        texture: Option<&SceneTexture>,
+        color: Vec4,
+        at: &KeyPath,
+    ) -> Result<ObjectDraw> {
+        let primitive = self.named(&at.key("primitive"), &b.primitive, Primitive::parse, Primitive::NAMES, "primitive")?;
+        let texture = match &b.texture {
+            Some(n) => Some(self.texture_ref(&at.key("texture"), n)?),
+            None => texture.cloned(),
+        };
+        // GL's current state: each attribute persists until a vertex changes it.
+        let mut current = Vertex::new(0.0, 0.0, 0.0).color(color);
+        if let Some(c) = &b.color {
+            current.color = self.color(&at.key("color"), c)?;
+        }
+        if let Some(n) = b.normal {
+            current.normal = self.vec3(&at.key("normal"), n)?.as_vec3();
+        }
+        if let Some(t) = &b.texcoord {
+            current.texcoords[0] = self.vector(&at.key("texcoord"), t, 1, Vec4::W, "a texture coordinate")?;
+        }
+        let mut vertices = Vec::with_capacity(b.vertices.len());
+        for (i, v) in b.vertices.iter().enumerate() {
+            let vat = at.key("vertices").index(i);
+            if let Some(c) = &v.color {
+                current.color = self.color(&vat.key("color"), c)?;
+            }
+            if let Some(n) = v.normal {
+                current.normal = self.vec3(&vat.key("normal"), n)?.as_vec3();
+            }
+            if let Some(t) = &v.texcoord {
+                current.texcoords[0] =
+                    self.vector(&vat.key("texcoord"), t, 1, Vec4::W, "a texture coordinate")?;
+            }
+            // glVertex2f/3f/4f: z = 0 and w = 1 unless given.
+            let p = self.vector(&vat.key("position"), &v.position, 2, Vec4::W, "a position")?;
+            vertices.push(Vertex {
+                position: p,
+                ..current
+            });
+        }
+        let needed = match primitive {
+            Primitive::Quads | Primitive::QuadStrip => 4,
+            _ => 3,
+        };
+        if vertices.len() < needed {
+            return Err(self.err(
+                &at.key("vertices"),
+                format!("{} need at least {needed} vertices, not {}", b.primitive, vertices.len()),
+            ));
+        }
+        Ok(ObjectDraw {
+            primitive,
+            texture,
+            vertices,
+        })
+    }
+}

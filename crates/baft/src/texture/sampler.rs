@@ -1,0 +1,575 @@
+//! Texture sampling: wrap modes, filters and the level of detail
+//! (digest §2 and §11; GL 1.5 §3.8.7–3.8.10).
+//!
+//! The fixed-function state is data ([`Wrap`], [`MagFilter`], [`MinFilter`],
+//! [`SamplerParams`]); a [`Sampler`] is that state prepared once per draw
+//! against one texture: the usable levels, their sizes as floats, the
+//! magnification switch-over point `c`, and whether the texture is complete.
+//! Per fragment it then does only the arithmetic of the spec:
+//!
+//! * [`Sampler::lod`] turns the derivatives of (s, t) into λ
+//!   (§3.8.8 eq. 3.16–3.18), with the LOD bias and the `MIN_LOD`/`MAX_LOD`
+//!   clamp;
+//! * [`Sampler::sample`] picks magnification (`λ ≤ c`) or minification,
+//!   the mip level(s) (eq. 3.20, 3.21), and filters within each level
+//!   (`NEAREST`: eq. 3.19; `LINEAR`: eq. 3.22–3.23) after wrapping (§3.8.7).
+//!
+//! Wrapping follows GL 1.5's formulation: the mode is applied to the
+//! coordinate s (REPEAT keeps its fractional part, the clamps clamp it to a
+//! range that depends on the level's size), then texel indices are taken,
+//! and indices outside the level read the border colour. For LINEAR under
+//! REPEAT the two indices wrap modulo the size, so the filter blends across
+//! the seam.
+
+use glam::Vec4;
+
+use super::Texture;
+use super::image::TexImage;
+
+/// A wrap mode (GL 1.5 §3.8.7), set separately for s and t.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Wrap {
+    /// The integer part of the coordinate is ignored: the texture tiles.
+    Repeat,
+    /// The coordinate is clamped to [0, 1]; LINEAR then blends the edge
+    /// texels with the border colour.
+    Clamp,
+    /// Clamped to [1/2N, 1 − 1/2N]: filtering never reaches the border.
+    ClampToEdge,
+    /// Clamped to [−1/2N, 1 + 1/2N]: outside the texture is the border colour.
+    ClampToBorder,
+    /// Tiles, every other copy mirrored; then clamped as `ClampToEdge`.
+    MirroredRepeat,
+}
+
+/// The magnification filter (GL 1.5 §3.8.9).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum MagFilter {
+    Nearest,
+    Linear,
+}
+
+/// The minification filter (GL 1.5 §3.8.8).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum MinFilter {
+    Nearest,
+    Linear,
+    NearestMipmapNearest,
+    LinearMipmapNearest,
+    NearestMipmapLinear,
+    LinearMipmapLinear,
+}
+
+impl Wrap {
+    pub const NAMES: &'static [&'static str] = &[
+        "repeat",
+        "clamp",
+        "clamp_to_edge",
+        "clamp_to_border",
+        "mirrored_repeat",
+    ];
+
+    pub fn parse(name: &str) -> Option<Self> {
+        Some(match name {
+            "repeat" => Wrap::Repeat,
+            "clamp" => Wrap::Clamp,
+            "clamp_to_edge" => Wrap::ClampToEdge,
+            "clamp_to_border" => Wrap::ClampToBorder,
+            "mirrored_repeat" => Wrap::MirroredRepeat,
+            _ => return None,
+        })
+    }
+}
+
+impl MagFilter {
+    pub const NAMES: &'static [&'static str] = &["nearest", "linear"];
+
+    pub fn parse(name: &str) -> Option<Self> {
+        Some(match name {
+            "nearest" => MagFilter::Nearest,
+            "linear" => MagFilter::Linear,
+            _ => return None,
+        })
+    }
+}
+
+impl MinFilter {
+    pub const NAMES: &'static [&'static str] = &[
+        "nearest",
+        "linear",
+        "nearest_mipmap_nearest",
+        "linear_mipmap_nearest",
+        "nearest_mipmap_linear",
+        "linear_mipmap_linear",
+    ];
+
+    pub fn parse(name: &str) -> Option<Self> {
+        Some(match name {
+            "nearest" => MinFilter::Nearest,
+            "linear" => MinFilter::Linear,
+            "nearest_mipmap_nearest" => MinFilter::NearestMipmapNearest,
+            "linear_mipmap_nearest" => MinFilter::LinearMipmapNearest,
+            "nearest_mipmap_linear" => MinFilter::NearestMipmapLinear,
+            "linear_mipmap_linear" => MinFilter::LinearMipmapLinear,
+            _ => return None,
+        })
+    }
+
+    /// Whether this filter reads mip levels other than the base level.
+    pub fn uses_mipmaps(self) -> bool {
+        !matches!(self, MinFilter::Nearest | MinFilter::Linear)
+    }
+}
+
+/// The largest `|LOD bias|` (GL's `MAX_TEXTURE_LOD_BIAS`; llvmpipe's value).
+pub const MAX_LOD_BIAS: f32 = 16.0;
+
+/// A texture object's sampling parameters (GL 1.5 table 6.18), with GL's
+/// defaults.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SamplerParams {
+    pub wrap_s: Wrap,
+    pub wrap_t: Wrap,
+    pub mag_filter: MagFilter,
+    pub min_filter: MinFilter,
+    /// RGBA, each in [0, 1].
+    pub border_color: [f32; 4],
+    /// `TEXTURE_LOD_BIAS` of the texture object (GL 1.4), added to λ.
+    pub lod_bias: f32,
+    pub min_lod: f32,
+    pub max_lod: f32,
+    pub base_level: u32,
+    pub max_level: u32,
+}
+
+impl Default for SamplerParams {
+    fn default() -> Self {
+        SamplerParams {
+            wrap_s: Wrap::Repeat,
+            wrap_t: Wrap::Repeat,
+            mag_filter: MagFilter::Linear,
+            min_filter: MinFilter::NearestMipmapLinear,
+            border_color: [0.0; 4],
+            lod_bias: 0.0,
+            min_lod: -1000.0,
+            max_lod: 1000.0,
+            base_level: 0,
+            max_level: 1000,
+        }
+    }
+}
+
+impl SamplerParams {
+    /// The lecture's `setTexture`: NEAREST magnification and minification,
+    /// REPEAT in s and t.
+    pub fn default_nearest() -> Self {
+        SamplerParams {
+            mag_filter: MagFilter::Nearest,
+            min_filter: MinFilter::Nearest,
+            ..SamplerParams::default()
+        }
+    }
+}
+
+/// One level prepared for sampling: its texels and its size as floats.
+#[derive(Clone, Copy)]
+struct Level<'t> {
+    texels: &'t [[u8; 4]],
+    width: i32,
+    height: i32,
+    fwidth: f32,
+    fheight: f32,
+}
+
+impl<'t> Level<'t> {
+    fn new(image: &'t TexImage) -> Self {
+        Level {
+            texels: image.texels(),
+            width: image.width() as i32,
+            height: image.height() as i32,
+            fwidth: image.width() as f32,
+            fheight: image.height() as f32,
+        }
+    }
+}
+
+/// A texture and its parameters, prepared once per draw for sampling.
+pub struct Sampler<'t> {
+    levels: Vec<Level<'t>>,
+    wrap_s: Wrap,
+    wrap_t: Wrap,
+    mag: MagFilter,
+    min: MinFilter,
+    border: Vec4,
+    bias: f32,
+    min_lod: f32,
+    max_lod: f32,
+    /// λ above which the minification filter applies (§3.8.9).
+    c: f32,
+}
+
+const INV_255: f32 = 1.0 / 255.0;
+
+#[inline]
+fn texel_to_vec4(t: [u8; 4]) -> Vec4 {
+    Vec4::new(f32::from(t[0]), f32::from(t[1]), f32::from(t[2]), f32::from(t[3])) * INV_255
+}
+
+impl<'t> Sampler<'t> {
+    /// Prepares `texture` with `params` for sampling; `unit_bias` is the
+    /// texture unit's `TEXTURE_LOD_BIAS` (GL 1.4), added to the object's.
+    /// Returns `None` if the texture is not complete for these parameters
+    /// (§3.8.10): GL then behaves as if texturing were disabled.
+    pub fn new(texture: &'t Texture, params: &SamplerParams, unit_bias: f32) -> Option<Self> {
+        let stored = texture.levels();
+        let base = params.base_level as usize;
+        let base_image = stored.get(base)?;
+        let mut levels = vec![Level::new(base_image)];
+        if params.min_filter.uses_mipmaps() {
+            // Levels base..=q with q = min(p, max_level), p = ⌊log2 max side⌋ + base.
+            let p = base
+                + super::mipmap::full_chain_len(base_image.width(), base_image.height())
+                - 1;
+            let q = p.min(params.max_level as usize);
+            if q < base {
+                return None;
+            }
+            let (mut w, mut h) = (base_image.width(), base_image.height());
+            for k in base + 1..=q {
+                (w, h) = super::mipmap::next_size(w, h);
+                let image = stored.get(k)?;
+                if (image.width(), image.height()) != (w, h) {
+                    return None;
+                }
+                levels.push(Level::new(image));
+            }
+        }
+        let c = if params.mag_filter == MagFilter::Linear
+            && matches!(
+                params.min_filter,
+                MinFilter::NearestMipmapNearest | MinFilter::LinearMipmapNearest
+            ) {
+            0.5
+        } else {
+            0.0
+        };
+        Some(Sampler {
+            levels,
+            wrap_s: params.wrap_s,
+            wrap_t: params.wrap_t,
+            mag: params.mag_filter,
+            min: params.min_filter,
+            border: Vec4::from_array(params.border_color).clamp(Vec4::ZERO, Vec4::ONE),
+            bias: (params.lod_bias + unit_bias).clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS),
+            min_lod: params.min_lod,
+            max_lod: params.max_lod,
+            c,
+        })
+    }
+
+    /// The base level's width and height, the scale from (s, t) to texel
+    /// units (u, v) in which ρ is measured.
+    pub fn base_size(&self) -> (f32, f32) {
+        (self.levels[0].fwidth, self.levels[0].fheight)
+    }
+
+    /// λ from the screen-space derivatives of s and t (GL 1.5 §3.8.8):
+    /// `ρ = max(√((∂u/∂x)² + (∂v/∂x)²), √((∂u/∂y)² + (∂v/∂y)²))` with
+    /// `u = s·w`, `v = t·h` at the base level (eq. 3.17), `λ' = log2 ρ +
+    /// bias` (eq. 3.16), clamped to `[MIN_LOD, MAX_LOD]`.
+    #[inline]
+    pub fn lod(&self, dsdx: f32, dtdx: f32, dsdy: f32, dtdy: f32) -> f32 {
+        let (w, h) = self.base_size();
+        let (dudx, dvdx, dudy, dvdy) = (dsdx * w, dtdx * h, dsdy * w, dtdy * h);
+        let rho2 = (dudx * dudx + dvdx * dvdx).max(dudy * dudy + dvdy * dvdy);
+        // log2 √x = ½ log2 x: one logarithm, no square root.
+        let lambda = 0.5 * rho2.log2() + self.bias;
+        lambda.clamp(self.min_lod, self.max_lod)
+    }
+
+    /// The filtered texture value at (s, t) for level of detail `lambda`.
+    #[inline]
+    pub fn sample(&self, s: f32, t: f32, lambda: f32) -> Vec4 {
+        // NaN λ (from NaN coordinates) fails this test: magnification.
+        if lambda > self.c {
+            self.minify(s, t, lambda)
+        } else {
+            match self.mag {
+                MagFilter::Nearest => self.nearest(&self.levels[0], s, t),
+                MagFilter::Linear => self.linear(&self.levels[0], s, t),
+            }
+        }
+    }
+
+    fn minify(&self, s: f32, t: f32, lambda: f32) -> Vec4 {
+        let q = self.levels.len() - 1; // relative to the base level
+        match self.min {
+            MinFilter::Nearest => self.nearest(&self.levels[0], s, t),
+            MinFilter::Linear => self.linear(&self.levels[0], s, t),
+            MinFilter::NearestMipmapNearest | MinFilter::LinearMipmapNearest => {
+                // eq. 3.20: d = ⌈λ + ½⌉ − 1 for λ > ½, else the base level.
+                let d = if lambda <= 0.5 {
+                    0
+                } else {
+                    ((lambda + 0.5).ceil() as usize - 1).min(q)
+                };
+                self.filter_level(d, s, t)
+            }
+            MinFilter::NearestMipmapLinear | MinFilter::LinearMipmapLinear => {
+                // eq. 3.21: blend levels ⌊λ⌋ and ⌊λ⌋ + 1 by frac(λ).
+                if lambda >= q as f32 {
+                    return self.filter_level(q, s, t);
+                }
+                let d1 = lambda.floor() as usize;
+                let f = lambda - lambda.floor();
+                let t1 = self.filter_level(d1, s, t);
+                let t2 = self.filter_level(d1 + 1, s, t);
+                t1 + (t2 - t1) * f
+            }
+        }
+    }
+
+    #[inline]
+    fn filter_level(&self, d: usize, s: f32, t: f32) -> Vec4 {
+        let level = &self.levels[d];
+        match self.min {
+            MinFilter::NearestMipmapNearest | MinFilter::NearestMipmapLinear => {
+                self.nearest(level, s, t)
+            }
+            _ => self.linear(level, s, t),
+        }
+    }
+
+    #[inline]
+    fn fetch(&self, level: &Level<'_>, i: i32, j: i32) -> Vec4 {
+        if i < 0 || j < 0 || i >= level.width || j >= level.height {
+            return self.border;
+        }
+        texel_to_vec4(level.texels[(j * level.width + i) as usize])
+    }
+
+    /// GL 1.5 eq. 3.19: the texel containing (u, v).
+    fn nearest(&self, level: &Level<'_>, s: f32, t: f32) -> Vec4 {
+        let i = nearest_index(wrap_coord(s, level.fwidth, self.wrap_s));
+        let j = nearest_index(wrap_coord(t, level.fheight, self.wrap_t));
+        self.fetch(level, i, j)
+    }
+
+    /// GL 1.5 eq. 3.22–3.23: the 2x2 texels around (u − ½, v − ½), weighted.
+    fn linear(&self, level: &Level<'_>, s: f32, t: f32) -> Vec4 {
+        let u = wrap_coord(s, level.fwidth, self.wrap_s).u - 0.5;
+        let v = wrap_coord(t, level.fheight, self.wrap_t).u - 0.5;
+        let (fu, fv) = (u.floor(), v.floor());
+        let (alpha, beta) = (u - fu, v - fv);
+        let (mut i0, mut j0) = (fu as i32, fv as i32);
+        let (mut i1, mut j1) = (i0 + 1, j0 + 1);
+        if self.wrap_s == Wrap::Repeat {
+            i0 = i0.rem_euclid(level.width);
+            i1 = i1.rem_euclid(level.width);
+        }
+        if self.wrap_t == Wrap::Repeat {
+            j0 = j0.rem_euclid(level.height);
+            j1 = j1.rem_euclid(level.height);
+        }
+        let t00 = self.fetch(level, i0, j0);
+        let t10 = self.fetch(level, i1, j0);
+        let t01 = self.fetch(level, i0, j1);
+        let t11 = self.fetch(level, i1, j1);
+        let bottom = t00 + (t10 - t00) * alpha;
+        let top = t01 + (t11 - t01) * alpha;
+        bottom + (top - bottom) * beta
+    }
+}
+
+/// A coordinate after its wrap mode, `s'`, and scaled to texels, `u = s'·N`.
+#[derive(Clone, Copy)]
+struct Wrapped {
+    s: f32,
+    u: f32,
+}
+
+/// GL 1.5 §3.8.7 applied to one coordinate for a level `n` texels wide.
+#[inline]
+fn wrap_coord(s: f32, n: f32, mode: Wrap) -> Wrapped {
+    let s = match mode {
+        Wrap::Repeat => s - s.floor(),
+        Wrap::Clamp => s.clamp(0.0, 1.0),
+        Wrap::ClampToEdge => clamp_to_edge(s, n),
+        Wrap::ClampToBorder => s.clamp(-0.5 / n, 1.0 + 0.5 / n),
+        Wrap::MirroredRepeat => {
+            let f = s.floor();
+            let frac = s - f;
+            let mirrored = if (f as i64) & 1 == 1 { 1.0 - frac } else { frac };
+            clamp_to_edge(mirrored, n)
+        }
+    };
+    Wrapped { s, u: s * n }
+}
+
+#[inline]
+fn clamp_to_edge(s: f32, n: f32) -> f32 {
+    let lo = 0.5 / n;
+    s.clamp(lo, 1.0 - lo)
+}
+
+/// GL 1.5 eq. 3.19: `i = ⌊u⌋`, except `N − 1` where s' is exactly 1. Only
+/// CLAMP_TO_BORDER can then leave the level (by half a texel each side), to
+/// read the border colour.
+#[inline]
+fn nearest_index(w: Wrapped) -> i32 {
+    if w.s == 1.0 {
+        // u = N: the last texel, not the one past it.
+        (w.u as i32) - 1
+    } else {
+        w.u.floor() as i32
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::texture::{Texture, image::Format};
+    use proptest::prelude::*;
+
+    /// A texture whose texel (i, j) has red = j and green = i.
+    fn coords_texture(w: u32, h: u32) -> Texture {
+        let texels = (0..h)
+            .flat_map(|i| (0..w).map(move |j| [j as u8, i as u8, 0, 255]))
+            .collect();
+        Texture::new(Format::Rgb, TexImage::new(w, h, texels).unwrap())
+    }
+
+    fn params(wrap: Wrap, mag: MagFilter, min: MinFilter) -> SamplerParams {
+        SamplerParams {
+            wrap_s: wrap,
+            wrap_t: wrap,
+            mag_filter: mag,
+            min_filter: min,
+            border_color: [1.0, 0.0, 0.0, 1.0],
+            ..SamplerParams::default()
+        }
+    }
+
+    fn texel_of(v: Vec4) -> (u8, u8) {
+        ((v.x * 255.0).round() as u8, (v.y * 255.0).round() as u8)
+    }
+
+    #[test]
+    fn repeat_reads_the_lectures_example_texel() {
+        // Digest §2: (2.5, 3.88) reads the texel of (0.5, 0.88) under REPEAT.
+        let tex = coords_texture(64, 64);
+        let p = params(Wrap::Repeat, MagFilter::Nearest, MinFilter::Nearest);
+        let s = Sampler::new(&tex, &p, 0.0).unwrap();
+        let a = s.sample(2.5, 3.88, 0.0);
+        let b = s.sample(0.5, 0.88, 0.0);
+        assert_eq!(texel_of(a), texel_of(b));
+        assert_eq!(texel_of(b), (32, (0.88f32 * 64.0) as u8));
+    }
+
+    proptest! {
+        #[test]
+        fn repeat_ignores_the_integer_part(
+            s in 0.0f32..1.0, t in 0.0f32..1.0, ks in -50i32..50, kt in -50i32..50,
+        ) {
+            // Stay away from texel boundaries, where f32 rounding of s + k may
+            // legitimately land in the neighbouring texel.
+            let near_edge = |x: f32| ((x * 64.0) - (x * 64.0).round()).abs() < 1e-2;
+            prop_assume!(!near_edge(s) && !near_edge(t));
+            let tex = coords_texture(64, 64);
+            let p = params(Wrap::Repeat, MagFilter::Nearest, MinFilter::Nearest);
+            let smp = Sampler::new(&tex, &p, 0.0).unwrap();
+            let a = smp.sample(s + ks as f32, t + kt as f32, 0.0);
+            let b = smp.sample(s, t, 0.0);
+            prop_assert_eq!(texel_of(a), texel_of(b));
+        }
+    }
+
+    #[test]
+    fn clamp_modes_differ_at_and_beyond_the_edges() {
+        let tex = coords_texture(4, 4);
+        let lin = |wrap| {
+            let p = params(wrap, MagFilter::Linear, MinFilter::Linear);
+            let smp = Sampler::new(&tex, &p, 0.0).unwrap();
+            smp.sample(1.5, 0.5, 0.0)
+        };
+        // CLAMP_TO_EDGE: the edge texel itself, never the border.
+        assert_eq!(texel_of(lin(Wrap::ClampToEdge)).0, 3);
+        // CLAMP: s = 1, u = 4: half edge texel, half border (red = 1).
+        let c = lin(Wrap::Clamp);
+        assert!((c.x - (0.5 * 3.0 / 255.0 + 0.5)).abs() < 1e-6, "{c}");
+        // CLAMP_TO_BORDER: beyond the edge only the border colour remains.
+        assert_eq!(lin(Wrap::ClampToBorder), Vec4::new(1.0, 0.0, 0.0, 1.0));
+        // MIRRORED_REPEAT: s = 1.5 mirrors to 0.5.
+        let m = lin(Wrap::MirroredRepeat);
+        assert!((m.x - 1.5 / 255.0).abs() < 1e-6, "{m}");
+    }
+
+    #[test]
+    fn nearest_at_s_equal_one_reads_the_last_texel() {
+        let tex = coords_texture(4, 4);
+        let p = params(Wrap::Clamp, MagFilter::Nearest, MinFilter::Nearest);
+        let smp = Sampler::new(&tex, &p, 0.0).unwrap();
+        assert_eq!(texel_of(smp.sample(1.0, 1.0, 0.0)), (3, 3));
+        assert_eq!(texel_of(smp.sample(7.0, -3.0, 0.0)), (3, 0));
+    }
+
+    #[test]
+    fn linear_repeat_blends_across_the_seam() {
+        let tex = coords_texture(4, 1);
+        let p = params(Wrap::Repeat, MagFilter::Linear, MinFilter::Linear);
+        let smp = Sampler::new(&tex, &p, 0.0).unwrap();
+        // s = 0: u − ½ = −½, halfway between texel 3 and texel 0.
+        let v = smp.sample(0.0, 0.5, 0.0);
+        assert!((v.x - 1.5 / 255.0).abs() < 1e-6, "{v}");
+    }
+
+    #[test]
+    fn lod_is_log2_of_the_texel_footprint() {
+        let tex = coords_texture(64, 64).with_box_mipmaps();
+        let p = params(Wrap::Repeat, MagFilter::Linear, MinFilter::LinearMipmapLinear);
+        let smp = Sampler::new(&tex, &p, 0.0).unwrap();
+        // 8 texels per pixel along x: λ = 3.
+        assert!((smp.lod(8.0 / 64.0, 0.0, 0.0, 1.0 / 64.0) - 3.0).abs() < 1e-6);
+        // The larger of the two directions wins; the length is Euclidean.
+        let l = smp.lod(3.0 / 64.0, 4.0 / 64.0, 0.0, 1.0 / 64.0);
+        assert!((l - 5.0f32.log2()).abs() < 1e-6);
+        // Bias adds; MIN/MAX_LOD clamp.
+        let biased = Sampler::new(&tex, &SamplerParams { lod_bias: 1.5, max_lod: 4.0, ..p }, 0.5)
+            .unwrap();
+        assert!((biased.lod(1.0 / 64.0, 0.0, 0.0, 0.0) - 2.0).abs() < 1e-6);
+        assert_eq!(biased.lod(1.0, 0.0, 0.0, 0.0), 4.0);
+    }
+
+    #[test]
+    fn mipmap_nearest_uses_the_switch_over_point_and_picks_levels() {
+        // Each level a distinct constant colour, to see which is read.
+        let levels = (0..4)
+            .map(|k| TexImage::filled(8 >> k, 8 >> k, [k as u8 * 10, 0, 0, 255]).unwrap())
+            .collect();
+        let tex = Texture::from_levels(Format::Rgb, levels).unwrap();
+        let level_read = |min, lambda| {
+            let p = params(Wrap::Repeat, MagFilter::Linear, min);
+            let smp = Sampler::new(&tex, &p, 0.0).unwrap();
+            (smp.sample(0.3, 0.3, lambda).x * 25.5).round() as i32
+        };
+        // c = ½ for LINEAR mag with *_MIPMAP_NEAREST: λ = 0.4 still magnifies.
+        assert_eq!(level_read(MinFilter::LinearMipmapNearest, 0.4), 0);
+        assert_eq!(level_read(MinFilter::LinearMipmapNearest, 0.6), 1);
+        assert_eq!(level_read(MinFilter::LinearMipmapNearest, 1.49), 1);
+        assert_eq!(level_read(MinFilter::LinearMipmapNearest, 1.51), 2);
+        assert_eq!(level_read(MinFilter::NearestMipmapNearest, 9.0), 3);
+        // *_MIPMAP_LINEAR blends ⌊λ⌋ and ⌊λ⌋+1.
+        let p = params(Wrap::Repeat, MagFilter::Linear, MinFilter::LinearMipmapLinear);
+        let smp = Sampler::new(&tex, &p, 0.0).unwrap();
+        assert!((smp.sample(0.3, 0.3, 1.25).x * 255.0 - 12.5).abs() < 1e-3);
+    }
+
+    #[test]
+    fn incomplete_textures_are_refused_for_mipmap_filters() {
+        let tex = coords_texture(8, 8);
+        let p = params(Wrap::Repeat, MagFilter::Linear, MinFilter::LinearMipmapLinear);
+        assert!(Sampler::new(&tex, &p, 0.0).is_none());
+        let limited = SamplerParams { max_level: 0, ..p };
+        assert!(Sampler::new(&tex, &limited, 0.0).is_some());
+    }
+}
