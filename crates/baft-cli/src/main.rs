@@ -73,7 +73,11 @@ fn run(cli: Cli) -> baft::Result<()> {
 }
 
 fn render(args: RenderArgs) -> baft::Result<()> {
-    let ext = args.output.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    let ext = args
+        .output
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
     if ext.as_deref() != Some("png") {
         return Err(baft::Error::Parameter(format!(
             "cannot write {}: baft render writes PNG files (name the output *.png)",
@@ -99,12 +103,36 @@ fn finite(flag: &str, v: f64) -> baft::Result<f64> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(baft::Error::Parameter(format!("{flag} must be a finite number, not {v}")))
+        Err(baft::Error::Parameter(format!(
+            "{flag} must be a finite number, not {v}"
+        )))
     }
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion)
+                || matches!(
+                    e.kind(),
+                    ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+                )
+            {
+                let _ = e.print();
+                return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+            }
+            // One sentence, as for every other error: clap's first line.
+            let text = e.to_string();
+            let first = text.lines().next().unwrap_or_default();
+            eprintln!(
+                "baft: {}; see baft --help",
+                first.trim_start_matches("error: ")
+            );
+            return ExitCode::from(2);
+        }
+    };
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

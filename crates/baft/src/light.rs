@@ -151,8 +151,8 @@ impl Lighting {
     /// with unit normal `normal`, for `material`.
     pub fn shade(&self, eye: Vec4, normal: Vec3, material: &Material) -> Shade {
         let v = eye.truncate() / eye.w;
-        let mut color =
-            material.emission.truncate() + material.ambient.truncate() * self.model.ambient.truncate();
+        let mut color = material.emission.truncate()
+            + material.ambient.truncate() * self.model.ambient.truncate();
         let mut specular = Vec3::ZERO;
         let to_eye = if self.model.local_viewer {
             (-v).normalize_or_zero()
@@ -190,10 +190,8 @@ impl Lighting {
                 let n_dot_h = normal.dot(h).max(0.0);
                 // powf(0, 0) = 1, so shininess 0 gives the full specular.
                 let phong = n_dot_h.powf(material.shininess);
-                specular += factor
-                    * phong
-                    * material.specular.truncate()
-                    * light.specular.truncate();
+                specular +=
+                    factor * phong * material.specular.truncate() * light.specular.truncate();
             }
             color += factor * term;
         }
@@ -205,7 +203,9 @@ impl Lighting {
             }
         } else {
             Shade {
-                primary: (color + specular).clamp(Vec3::ZERO, Vec3::ONE).extend(alpha),
+                primary: (color + specular)
+                    .clamp(Vec3::ZERO, Vec3::ONE)
+                    .extend(alpha),
                 secondary: Vec4::ZERO,
             }
         }

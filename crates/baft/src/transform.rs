@@ -194,7 +194,9 @@ impl MatrixStack {
     }
 
     fn top_mut(&mut self) -> &mut Mat4 {
-        self.stack.last_mut().expect("a matrix stack is never empty")
+        self.stack
+            .last_mut()
+            .expect("a matrix stack is never empty")
     }
 
     pub fn depth(&self) -> usize {
@@ -228,7 +230,7 @@ impl MatrixStack {
     /// `M ← M · m` (`glMultMatrix`).
     pub fn mult(&mut self, m: Mat4) {
         let top = self.top_mut();
-        *top = *top * m;
+        *top *= m;
     }
 
     pub fn translate(&mut self, v: [f64; 3]) {

@@ -41,8 +41,8 @@ pub(crate) fn outcode(c: Vec4) -> u8 {
     let d = distances(c);
     let mut code = 0;
     for (k, dk) in d.iter().enumerate() {
-        // `!(d >= 0)` also puts NaN outside.
-        if !(*dk >= 0.0) {
+        // NaN counts as outside.
+        if dk.is_nan() || *dk < 0.0 {
             code |= 1 << k;
         }
     }
@@ -74,6 +74,7 @@ impl Polygon {
 }
 
 /// What clipping made of a triangle.
+#[allow(clippy::large_enum_variant)] // on the stack on purpose: boxing would allocate per clip
 pub(crate) enum Clipped {
     /// Entirely inside: draw it as it is.
     Inside,
@@ -125,11 +126,7 @@ fn clip_polygon(poly: &Polygon, plane: usize, nvar: usize) -> Polygon {
         }
         if a_in != b_in && out.len < MAX_CLIPPED {
             // Always from the inside vertex to the outside one (watertight).
-            let (inside, outside, d_in, d_out) = if a_in {
-                (a, b, da, db)
-            } else {
-                (b, a, db, da)
-            };
+            let (inside, outside, d_in, d_out) = if a_in { (a, b, da, db) } else { (b, a, db, da) };
             out.push(lerp_vertex(inside, outside, d_in / (d_in - d_out), nvar));
         }
     }
@@ -139,8 +136,8 @@ fn clip_polygon(poly: &Polygon, plane: usize, nvar: usize) -> Polygon {
 /// `a + t (b − a)` for the clip coordinates and the first `nvar` varyings.
 fn lerp_vertex(a: &ClipVertex, b: &ClipVertex, t: f32, nvar: usize) -> ClipVertex {
     let mut var = [0.0; MAX_VARYINGS];
-    for k in 0..nvar {
-        var[k] = a.var[k] + t * (b.var[k] - a.var[k]);
+    for ((v, a), b) in var.iter_mut().zip(&a.var).zip(&b.var).take(nvar) {
+        *v = a + t * (b - a);
     }
     ClipVertex {
         clip: a.clip + t * (b.clip - a.clip),
@@ -200,7 +197,11 @@ mod tests {
         let Clipped::Polygon(p) = clip_triangle([&a, &b, &c], 1) else {
             panic!("the triangle crosses the near plane");
         };
-        assert!(p.vertices().iter().all(|v| v.clip.w > 0.0 && v.clip.z >= -v.clip.w - 1e-6));
+        assert!(
+            p.vertices()
+                .iter()
+                .all(|v| v.clip.w > 0.0 && v.clip.z >= -v.clip.w - 1e-6)
+        );
     }
 
     #[test]

@@ -51,7 +51,8 @@ impl<'f> Shader<'f> {
                 let p = &unit.sampler;
                 let needs_lod = !matches!(
                     (p.mag_filter, p.min_filter),
-                    (MagFilter::Nearest, MinFilter::Nearest) | (MagFilter::Linear, MinFilter::Linear)
+                    (MagFilter::Nearest, MinFilter::Nearest)
+                        | (MagFilter::Linear, MinFilter::Linear)
                 );
                 Some(Unit {
                     sampler,
@@ -98,7 +99,10 @@ pub(crate) fn tex_env(mode: TexEnvMode, format: Format, cf: Vec4, ct: Vec4, cc: 
     let (c, a) = (cf.truncate(), cf.w);
     let (t, ta) = (ct.truncate(), ct.w);
     let has_color = format != Format::Alpha;
-    let has_alpha = matches!(format, Format::Alpha | Format::LuminanceAlpha | Format::Rgba);
+    let has_alpha = matches!(
+        format,
+        Format::Alpha | Format::LuminanceAlpha | Format::Rgba
+    );
     let out = match mode {
         TexEnvMode::Replace => match format {
             Format::Alpha => c.extend(ta),
@@ -130,7 +134,11 @@ pub(crate) fn tex_env(mode: TexEnvMode, format: Format, cf: Vec4, ct: Vec4, cc: 
         }
         TexEnvMode::Add => {
             let rgb = if has_color { c + t } else { c };
-            let alpha = if format == Format::Intensity { a + ta } else { a * ta };
+            let alpha = if format == Format::Intensity {
+                a + ta
+            } else {
+                a * ta
+            };
             rgb.extend(alpha)
         }
     };
@@ -197,15 +205,41 @@ mod tests {
     #[test]
     fn replace_and_decal_follow_table_3_22() {
         let t = [0.2, 0.4, 0.6, 0.8];
-        assert!(close(env(TexEnvMode::Replace, Format::Rgb, t), [0.2, 0.4, 0.6, 0.5]));
-        assert!(close(env(TexEnvMode::Replace, Format::Rgba, t), [0.2, 0.4, 0.6, 0.8]));
-        assert!(close(env(TexEnvMode::Replace, Format::Luminance, t), [0.2, 0.2, 0.2, 0.5]));
-        assert!(close(env(TexEnvMode::Replace, Format::Alpha, t), [0.5, 0.25, 1.0, 0.8]));
-        assert!(close(env(TexEnvMode::Replace, Format::Intensity, t), [0.2; 4]));
-        assert!(close(env(TexEnvMode::Decal, Format::Rgb, t), [0.2, 0.4, 0.6, 0.5]));
+        assert!(close(
+            env(TexEnvMode::Replace, Format::Rgb, t),
+            [0.2, 0.4, 0.6, 0.5]
+        ));
+        assert!(close(
+            env(TexEnvMode::Replace, Format::Rgba, t),
+            [0.2, 0.4, 0.6, 0.8]
+        ));
+        assert!(close(
+            env(TexEnvMode::Replace, Format::Luminance, t),
+            [0.2, 0.2, 0.2, 0.5]
+        ));
+        assert!(close(
+            env(TexEnvMode::Replace, Format::Alpha, t),
+            [0.5, 0.25, 1.0, 0.8]
+        ));
+        assert!(close(
+            env(TexEnvMode::Replace, Format::Intensity, t),
+            [0.2; 4]
+        ));
+        assert!(close(
+            env(TexEnvMode::Decal, Format::Rgb, t),
+            [0.2, 0.4, 0.6, 0.5]
+        ));
         // RGBA decal: Cf (1 − At) + Ct At, alpha from the fragment.
         let d = env(TexEnvMode::Decal, Format::Rgba, t);
-        assert!(close(d, [0.5 * 0.2 + 0.2 * 0.8, 0.25 * 0.2 + 0.4 * 0.8, 0.2 + 0.6 * 0.8, 0.5]));
+        assert!(close(
+            d,
+            [
+                0.5 * 0.2 + 0.2 * 0.8,
+                0.25 * 0.2 + 0.4 * 0.8,
+                0.2 + 0.6 * 0.8,
+                0.5
+            ]
+        ));
     }
 
     #[test]
@@ -218,7 +252,10 @@ mod tests {
         let b = env(TexEnvMode::Blend, Format::Rgb, t);
         assert!(close(b, [0.5 * 0.8 + 0.2, 0.25 * 0.6, 0.4, 0.5]));
         let b = env(TexEnvMode::Blend, Format::Intensity, t);
-        assert!(close(b, [0.5 * 0.8 + 0.2, 0.25 * 0.8, 0.8, 0.5 * 0.8 + 0.25 * 0.2]));
+        assert!(close(
+            b,
+            [0.5 * 0.8 + 0.2, 0.25 * 0.8, 0.8, 0.5 * 0.8 + 0.25 * 0.2]
+        ));
         let a = env(TexEnvMode::Add, Format::Rgba, t);
         assert!(close(a, [0.7, 0.65, 1.0, 0.4]));
         let a = env(TexEnvMode::Add, Format::Intensity, t);
@@ -232,7 +269,11 @@ mod tests {
             dst: BlendFactor::OneMinusSrcAlpha,
             color: Vec4::ZERO,
         };
-        let out = blend(&b, Vec4::new(1.0, 0.0, 0.0, 0.25), Vec4::new(0.0, 0.0, 1.0, 1.0));
+        let out = blend(
+            &b,
+            Vec4::new(1.0, 0.0, 0.0, 0.25),
+            Vec4::new(0.0, 0.0, 1.0, 1.0),
+        );
         assert!(close(out, [0.25, 0.0, 0.75, 0.25 * 0.25 + 0.75]));
     }
 }

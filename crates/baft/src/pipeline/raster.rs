@@ -152,10 +152,10 @@ fn quad(
         if let Some(sec) = secondary {
             color = (color + sec.truncate().extend(0.0)).min(Vec4::ONE);
         }
-        if let Some(test) = &shader.alpha_test {
-            if !alpha_passes(test, color.w) {
-                continue;
-            }
+        if let Some(test) = &shader.alpha_test
+            && !alpha_passes(test, color.w)
+        {
+            continue;
         }
         if depth.test {
             if !early_depth && !depth.func.test(z, band.depth[index]) {

@@ -165,9 +165,12 @@ impl<'s> Setup<'s> {
         }
 
         // Fixed-point positions and edge functions.
-        let fixed = screen
-            .each_ref()
-            .map(|s| ((s.x * SUBPIXEL).round() as i64, (s.y * SUBPIXEL).round() as i64));
+        let fixed = screen.each_ref().map(|s| {
+            (
+                (s.x * SUBPIXEL).round() as i64,
+                (s.y * SUBPIXEL).round() as i64,
+            )
+        });
         let mut order = [0usize, 1, 2];
         let det = (fixed[1].0 - fixed[0].0) * (fixed[2].1 - fixed[0].1)
             - (fixed[1].1 - fixed[0].1) * (fixed[2].0 - fixed[0].0);
@@ -254,7 +257,11 @@ impl<'s> Setup<'s> {
 
     /// How many leading varyings are colours (primary, and secondary if any).
     fn flat_count(&self) -> usize {
-        if self.layout.secondary == Some(4) { 8 } else { 4 }
+        if self.layout.secondary == Some(4) {
+            8
+        } else {
+            4
+        }
     }
 
     /// Sets up every triangle of a clipped result, fanning polygons from

@@ -274,7 +274,12 @@ mod tests {
     fn primitives_split_into_consistently_wound_triangles() {
         assert_eq!(
             triangles(Primitive::Quads, 9),
-            vec![([0, 1, 2], 3), ([0, 2, 3], 3), ([4, 5, 6], 7), ([4, 6, 7], 7)]
+            vec![
+                ([0, 1, 2], 3),
+                ([0, 2, 3], 3),
+                ([4, 5, 6], 7),
+                ([4, 6, 7], 7)
+            ]
         );
         assert_eq!(
             triangles(Primitive::TriangleStrip, 5),
@@ -286,7 +291,12 @@ mod tests {
         );
         assert_eq!(
             triangles(Primitive::QuadStrip, 6),
-            vec![([0, 1, 3], 3), ([0, 3, 2], 3), ([2, 3, 5], 5), ([2, 5, 4], 5)]
+            vec![
+                ([0, 1, 3], 3),
+                ([0, 3, 2], 3),
+                ([2, 3, 5], 5),
+                ([2, 5, 4], 5)
+            ]
         );
         assert_eq!(triangles(Primitive::TriangleFan, 2), vec![]);
         assert_eq!(triangles(Primitive::Triangles, 7).len(), 2);

@@ -72,18 +72,31 @@ pub enum Projection {
 /// its initial value plus `f` times its rate.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Op {
-    Translate { by: DVec3, velocity: DVec3 },
-    Rotate { degrees: f64, axis: DVec3, speed: f64 },
+    Translate {
+        by: DVec3,
+        velocity: DVec3,
+    },
+    Rotate {
+        degrees: f64,
+        axis: DVec3,
+        speed: f64,
+    },
     Scale(DVec3),
     Matrix(Mat4),
-    LookAt { eye: DVec3, center: DVec3, up: DVec3 },
+    LookAt {
+        eye: DVec3,
+        center: DVec3,
+        up: DVec3,
+    },
 }
 
 impl Op {
     /// The operation's matrix at frame `frame`.
     pub fn matrix(&self, frame: f64) -> Result<Mat4> {
         Ok(match *self {
-            Op::Translate { by, velocity } => transform::translation((by + velocity * frame).into()),
+            Op::Translate { by, velocity } => {
+                transform::translation((by + velocity * frame).into())
+            }
             Op::Rotate {
                 degrees,
                 axis,

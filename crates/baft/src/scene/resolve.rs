@@ -69,7 +69,13 @@ fn clean(message: &str) -> String {
         .trim()
         .replace("unknown field", "unknown key")
         .replace("missing field", "missing key")
-        .replace("data did not match any variant of untagged enum Scale", "expected a number or [x, y, z]")
+        .replace("expected f64", "expected a number")
+        .replace("expected u32", "expected a whole number")
+        .replace("expected a boolean", "expected true or false")
+        .replace(
+            "data did not match any variant of untagged enum Scale",
+            "expected a number or [x, y, z]",
+        )
         .replace(
             "data did not match any variant of untagged enum Mipmaps",
             "expected \"box\", \"none\" or a list of image files for levels 1, 2, …",
@@ -182,7 +188,14 @@ impl Resolver<'_> {
     }
 
     /// Between `min` and `max` numbers, padded from `default` (x, y, z, w).
-    fn vector(&self, at: &KeyPath, v: &[f64], min: usize, default: Vec4, what: &str) -> Result<Vec4> {
+    fn vector(
+        &self,
+        at: &KeyPath,
+        v: &[f64],
+        min: usize,
+        default: Vec4,
+        what: &str,
+    ) -> Result<Vec4> {
         if v.len() < min || v.len() > 4 {
             return Err(self.err(
                 at,
@@ -201,7 +214,10 @@ impl Resolver<'_> {
         if v.len() != 3 && v.len() != 4 {
             return Err(self.err(
                 at,
-                format!("a colour is [r, g, b] or [r, g, b, a], not {} numbers", v.len()),
+                format!(
+                    "a colour is [r, g, b] or [r, g, b, a], not {} numbers",
+                    v.len()
+                ),
             ));
         }
         self.vector(at, v, 3, Vec4::ONE, "a colour")
@@ -222,7 +238,10 @@ impl Resolver<'_> {
         parse(name).ok_or_else(|| {
             self.err(
                 at,
-                format!("unknown {what} `{name}`; expected one of {}", names.join(", ")),
+                format!(
+                    "unknown {what} `{name}`; expected one of {}",
+                    names.join(", ")
+                ),
             )
         })
     }
@@ -246,12 +265,13 @@ impl Resolver<'_> {
     }
 
     fn camera(&self, c: &f::Camera, at: &KeyPath) -> Result<Camera> {
-        let given = [c.perspective.is_some(), c.frustum.is_some(), c.ortho.is_some()];
+        let given = [
+            c.perspective.is_some(),
+            c.frustum.is_some(),
+            c.ortho.is_some(),
+        ];
         if given.iter().filter(|g| **g).count() > 1 {
-            return Err(self.err(
-                at,
-                "give one projection: perspective, frustum or ortho",
-            ));
+            return Err(self.err(at, "give one projection: perspective, frustum or ortho"));
         }
         let projection = if let Some(p) = &c.perspective {
             let at = at.key("perspective");
@@ -260,7 +280,7 @@ impl Resolver<'_> {
                 return Err(self.err(&at.key("fovy"), "fovy must be between 0 and 180 degrees"));
             }
             let aspect = match p.aspect {
-                Some(a) if !(self.finite(&at.key("aspect"), a)? > 0.0) => {
+                Some(a) if self.finite(&at.key("aspect"), a)? <= 0.0 => {
                     return Err(self.err(&at.key("aspect"), "aspect must be positive"));
                 }
                 a => a,
@@ -426,7 +446,9 @@ impl Resolver<'_> {
             other => {
                 return Err(self.err(
                     &kind_at,
-                    format!("unknown light type `{other}`; expected one of directional, point, spot"),
+                    format!(
+                        "unknown light type `{other}`; expected one of directional, point, spot"
+                    ),
                 ));
             }
         };
@@ -449,7 +471,10 @@ impl Resolver<'_> {
                 ));
             }
             let Some(d) = l.direction else {
-                return Err(self.err(at, "a directional light needs a `direction` towards the light"));
+                return Err(self.err(
+                    at,
+                    "a directional light needs a `direction` towards the light",
+                ));
             };
             let d = self.vec3(&at.key("direction"), d)?;
             if d == DVec3::ZERO {
@@ -469,7 +494,11 @@ impl Resolver<'_> {
         }
         let white = Vec4::ONE;
         let mut light = Light {
-            ambient: self.opt_color(&at.key("ambient"), l.ambient.as_ref(), Vec4::new(0.0, 0.0, 0.0, 1.0))?,
+            ambient: self.opt_color(
+                &at.key("ambient"),
+                l.ambient.as_ref(),
+                Vec4::new(0.0, 0.0, 0.0, 1.0),
+            )?,
             diffuse: self.opt_color(&at.key("diffuse"), l.diffuse.as_ref(), white)?,
             specular: self.opt_color(&at.key("specular"), l.specular.as_ref(), white)?,
             position,
@@ -486,18 +515,27 @@ impl Resolver<'_> {
             light.attenuation = v.as_vec3().to_array();
         }
         if spot {
-            let d = self.vec3(&at.key("spot_direction"), l.spot_direction.unwrap_or([0.0, 0.0, -1.0]))?;
+            let d = self.vec3(
+                &at.key("spot_direction"),
+                l.spot_direction.unwrap_or([0.0, 0.0, -1.0]),
+            )?;
             light.spot_direction = d.as_vec3();
             if let Some(e) = l.spot_exponent {
                 let e = self.f32(&at.key("spot_exponent"), e)?;
                 if !(0.0..=128.0).contains(&e) {
-                    return Err(self.err(&at.key("spot_exponent"), "spot_exponent must be in [0, 128]"));
+                    return Err(self.err(
+                        &at.key("spot_exponent"),
+                        "spot_exponent must be in [0, 128]",
+                    ));
                 }
                 light.spot_exponent = e;
             }
             let cutoff = self.f32(&at.key("spot_cutoff"), l.spot_cutoff.unwrap_or(45.0))?;
             if !(0.0..=90.0).contains(&cutoff) {
-                return Err(self.err(&at.key("spot_cutoff"), "spot_cutoff must be in [0, 90] degrees"));
+                return Err(self.err(
+                    &at.key("spot_cutoff"),
+                    "spot_cutoff must be in [0, 90] degrees",
+                ));
             }
             light.spot_cutoff = cutoff;
         }
@@ -551,7 +589,10 @@ impl Resolver<'_> {
                 Error::Image { message, .. } => message.clone(),
                 other => other.to_string(),
             };
-            self.err(at, format!("cannot load image {}: {reason}", path.display()))
+            self.err(
+                at,
+                format!("cannot load image {}: {reason}", path.display()),
+            )
         })?;
         self.images.insert(path, loaded.clone());
         Ok(loaded)
@@ -567,7 +608,10 @@ impl Resolver<'_> {
             }
             (Some(file), None) => {
                 if t.size.is_some() {
-                    return Err(self.err(&at.key("size"), "`size` applies to procedural textures only"));
+                    return Err(self.err(
+                        &at.key("size"),
+                        "`size` applies to procedural textures only",
+                    ));
                 }
                 self.load(&at.key("file"), file)?
             }
@@ -599,7 +643,13 @@ impl Resolver<'_> {
         };
         let format = match &t.format {
             None => natural,
-            Some(name) => self.named(&at.key("format"), name, Format::parse, Format::NAMES, "texture format")?,
+            Some(name) => self.named(
+                &at.key("format"),
+                name,
+                Format::parse,
+                Format::NAMES,
+                "texture format",
+            )?,
         };
         let sampler = self.sampler(t, at)?;
         let mut texture = Texture::new(format, level0);
@@ -629,7 +679,11 @@ impl Resolver<'_> {
         if Sampler::new(&texture, &sampler, 0.0).is_none() {
             let (w, h) = (texture.width(), texture.height());
             let message = if sampler.base_level as usize >= texture.levels().len() {
-                format!("base_level {} is beyond the texture's {} levels", sampler.base_level, texture.levels().len())
+                format!(
+                    "base_level {} is beyond the texture's {} levels",
+                    sampler.base_level,
+                    texture.levels().len()
+                )
             } else if needs {
                 format!(
                     "min_filter needs mip levels down to 1x1 from {w}x{h}, but the texture has {}: \
@@ -657,7 +711,10 @@ impl Resolver<'_> {
         };
         let both = wrap("wrap", &t.wrap, d.wrap_s)?;
         if t.wrap.is_some() && (t.wrap_s.is_some() || t.wrap_t.is_some()) {
-            return Err(self.err(&at.key("wrap"), "give `wrap` for both, or `wrap_s` and `wrap_t`, not both"));
+            return Err(self.err(
+                &at.key("wrap"),
+                "give `wrap` for both, or `wrap_s` and `wrap_t`, not both",
+            ));
         }
         if t.filter.is_some() && (t.mag_filter.is_some() || t.min_filter.is_some()) {
             return Err(self.err(
@@ -667,22 +724,41 @@ impl Resolver<'_> {
         }
         let (mut mag, mut min) = (d.mag_filter, d.min_filter);
         if let Some(name) = &t.filter {
-            mag = self.named(&at.key("filter"), name, MagFilter::parse, MagFilter::NAMES, "filter")?;
+            mag = self.named(
+                &at.key("filter"),
+                name,
+                MagFilter::parse,
+                MagFilter::NAMES,
+                "filter",
+            )?;
             min = match mag {
                 MagFilter::Nearest => MinFilter::Nearest,
                 MagFilter::Linear => MinFilter::Linear,
             };
         }
         if let Some(name) = &t.mag_filter {
-            mag = self.named(&at.key("mag_filter"), name, MagFilter::parse, MagFilter::NAMES, "magnification filter")?;
+            mag = self.named(
+                &at.key("mag_filter"),
+                name,
+                MagFilter::parse,
+                MagFilter::NAMES,
+                "magnification filter",
+            )?;
         }
         if let Some(name) = &t.min_filter {
-            min = self.named(&at.key("min_filter"), name, MinFilter::parse, MinFilter::NAMES, "minification filter")?;
+            min = self.named(
+                &at.key("min_filter"),
+                name,
+                MinFilter::parse,
+                MinFilter::NAMES,
+                "minification filter",
+            )?;
         }
         let lod = |key: &str, v: Option<f64>, fallback: f32| -> Result<f32> {
             v.map_or(Ok(fallback), |v| self.f32(&at.key(key), v))
         };
-        let border = self.opt_color(&at.key("border_color"), t.border_color.as_ref(), Vec4::ZERO)?;
+        let border =
+            self.opt_color(&at.key("border_color"), t.border_color.as_ref(), Vec4::ZERO)?;
         let params = SamplerParams {
             wrap_s: wrap("wrap_s", &t.wrap_s, both)?,
             wrap_t: wrap("wrap_t", &t.wrap_t, both)?,
@@ -696,7 +772,10 @@ impl Resolver<'_> {
             max_level: t.max_level.unwrap_or(d.max_level),
         };
         if params.base_level > params.max_level {
-            return Err(self.err(&at.key("base_level"), "base_level must not exceed max_level"));
+            return Err(self.err(
+                &at.key("base_level"),
+                "base_level must not exceed max_level",
+            ));
         }
         if params.min_lod > params.max_lod {
             return Err(self.err(&at.key("min_lod"), "min_lod must not exceed max_lod"));
@@ -720,17 +799,28 @@ impl Resolver<'_> {
 
     fn object(&self, o: &f::Object, scene_lit: bool, at: &KeyPath) -> Result<Object> {
         let mut state = DrawState::new(1, 1);
-        fn name_of<'o>(at: &KeyPath, key: &str, v: &'o Option<String>) -> Option<(KeyPath, &'o str)> {
+        fn name_of<'o>(
+            at: &KeyPath,
+            key: &str,
+            v: &'o Option<String>,
+        ) -> Option<(KeyPath, &'o str)> {
             v.as_ref().map(|n| (at.key(key), n.as_str()))
         }
         if let Some((k, n)) = name_of(at, "shading", &o.shading) {
-            state.shade_model = self.named(&k, n, ShadeModel::parse, ShadeModel::NAMES, "shading")?;
+            state.shade_model =
+                self.named(&k, n, ShadeModel::parse, ShadeModel::NAMES, "shading")?;
         }
         state.normalize = o.normalize.unwrap_or(true);
         state.depth = DepthState {
             test: o.depth_test.unwrap_or(true),
             func: match name_of(at, "depth_func", &o.depth_func) {
-                Some((k, n)) => self.named(&k, n, CompareFunc::parse, CompareFunc::NAMES, "depth function")?,
+                Some((k, n)) => self.named(
+                    &k,
+                    n,
+                    CompareFunc::parse,
+                    CompareFunc::NAMES,
+                    "depth function",
+                )?,
                 None => CompareFunc::Less,
             },
             write: o.depth_write.unwrap_or(true),
@@ -738,10 +828,17 @@ impl Resolver<'_> {
         state.cull = match name_of(at, "cull", &o.cull) {
             None => None,
             Some((_, "none")) => None,
-            Some((k, n)) => Some(self.named(&k, n, CullFace::parse, CullFace::NAMES, "cull mode (or none)")?),
+            Some((k, n)) => Some(self.named(
+                &k,
+                n,
+                CullFace::parse,
+                CullFace::NAMES,
+                "cull mode (or none)",
+            )?),
         };
         if let Some((k, n)) = name_of(at, "front_face", &o.front_face) {
-            state.front_face = self.named(&k, n, FrontFace::parse, FrontFace::NAMES, "front face")?;
+            state.front_face =
+                self.named(&k, n, FrontFace::parse, FrontFace::NAMES, "front face")?;
         }
         if let Some([factor, units]) = o.polygon_offset {
             let k = at.key("polygon_offset");
@@ -753,15 +850,33 @@ impl Resolver<'_> {
         if let Some(b) = &o.blend {
             let k = at.key("blend");
             state.blend = Some(Blend {
-                src: self.named(&k.key("src"), &b.src, BlendFactor::parse, BlendFactor::NAMES, "blend factor")?,
-                dst: self.named(&k.key("dst"), &b.dst, BlendFactor::parse, BlendFactor::NAMES, "blend factor")?,
+                src: self.named(
+                    &k.key("src"),
+                    &b.src,
+                    BlendFactor::parse,
+                    BlendFactor::NAMES,
+                    "blend factor",
+                )?,
+                dst: self.named(
+                    &k.key("dst"),
+                    &b.dst,
+                    BlendFactor::parse,
+                    BlendFactor::NAMES,
+                    "blend factor",
+                )?,
                 color: self.opt_color(&k.key("color"), b.color.as_ref(), Vec4::ZERO)?,
             });
         }
         if let Some(a) = &o.alpha_test {
             let k = at.key("alpha_test");
             state.alpha_test = Some(AlphaTest {
-                func: self.named(&k.key("func"), &a.func, CompareFunc::parse, CompareFunc::NAMES, "alpha function")?,
+                func: self.named(
+                    &k.key("func"),
+                    &a.func,
+                    CompareFunc::parse,
+                    CompareFunc::NAMES,
+                    "alpha function",
+                )?,
                 reference: self.f32(&k.key("reference"), a.reference)?,
             });
         }
@@ -770,7 +885,13 @@ impl Resolver<'_> {
         }
         let mut env = TexEnv::default();
         if let Some((k, n)) = name_of(at, "texture_env", &o.texture_env) {
-            env.mode = self.named(&k, n, TexEnvMode::parse, TexEnvMode::NAMES, "texture environment")?;
+            env.mode = self.named(
+                &k,
+                n,
+                TexEnvMode::parse,
+                TexEnvMode::NAMES,
+                "texture environment",
+            )?;
         }
         env.color = self.opt_color(&at.key("env_color"), o.env_color.as_ref(), Vec4::ZERO)?;
         let material = |key: &str, v: &Option<String>| -> Result<Material> {
@@ -815,18 +936,18 @@ impl Resolver<'_> {
                 .collect::<Result<Vec<_>>>()?,
         };
         for d in &draws {
-            if let (Some(t), TexEnvMode::Decal) = (&d.texture, env.mode) {
-                if !matches!(t.texture.format(), Format::Rgb | Format::Rgba) {
-                    return Err(self.err(
-                        &at.key("texture_env"),
-                        format!(
-                            "DECAL is undefined for the {:?} texture `{}` (GL 1.5 table 3.22): \
+            if let (Some(t), TexEnvMode::Decal) = (&d.texture, env.mode)
+                && !matches!(t.texture.format(), Format::Rgb | Format::Rgba)
+            {
+                return Err(self.err(
+                    &at.key("texture_env"),
+                    format!(
+                        "DECAL is undefined for the {:?} texture `{}` (GL 1.5 table 3.22): \
                              it needs an RGB or RGBA texture",
-                            t.texture.format(),
-                            t.name
-                        ),
-                    ));
-                }
+                        t.texture.format(),
+                        t.name
+                    ),
+                ));
             }
         }
         Ok(Object {
@@ -862,7 +983,10 @@ impl Resolver<'_> {
             if CubeFace::parse(name).is_none() {
                 return Err(self.err(
                     &at.key("faces").key(name),
-                    format!("unknown cube face `{name}`; expected one of {}", CubeFace::NAMES.join(", ")),
+                    format!(
+                        "unknown cube face `{name}`; expected one of {}",
+                        CubeFace::NAMES.join(", ")
+                    ),
                 ));
             }
         }
@@ -880,14 +1004,22 @@ impl Resolver<'_> {
                 if let Some(tc) = spec.and_then(|s| s.texcoords) {
                     for (k, st) in tc.iter().enumerate() {
                         let tat = fat.key("texcoords").index(k);
-                        texcoords[k] = glam::Vec2::new(self.f32(&tat.index(0), st[0])?, self.f32(&tat.index(1), st[1])?);
+                        texcoords[k] = glam::Vec2::new(
+                            self.f32(&tat.index(0), st[0])?,
+                            self.f32(&tat.index(1), st[1])?,
+                        );
                     }
                 }
                 let vertices = face
                     .corners(half)
                     .iter()
                     .zip(texcoords)
-                    .map(|(p, st)| Vertex::new(p.x, p.y, p.z).tex(st.x, st.y).normal(face.normal()).color(color))
+                    .map(|(p, st)| {
+                        Vertex::new(p.x, p.y, p.z)
+                            .tex(st.x, st.y)
+                            .normal(face.normal())
+                            .color(color)
+                    })
                     .collect();
                 Ok(ObjectDraw {
                     primitive: Primitive::Quads,
@@ -905,7 +1037,13 @@ impl Resolver<'_> {
         color: Vec4,
         at: &KeyPath,
     ) -> Result<ObjectDraw> {
-        let primitive = self.named(&at.key("primitive"), &b.primitive, Primitive::parse, Primitive::NAMES, "primitive")?;
+        let primitive = self.named(
+            &at.key("primitive"),
+            &b.primitive,
+            Primitive::parse,
+            Primitive::NAMES,
+            "primitive",
+        )?;
         let texture = match &b.texture {
             Some(n) => Some(self.texture_ref(&at.key("texture"), n)?),
             None => texture.cloned(),
@@ -919,7 +1057,8 @@ impl Resolver<'_> {
             current.normal = self.vec3(&at.key("normal"), n)?.as_vec3();
         }
         if let Some(t) = &b.texcoord {
-            current.texcoords[0] = self.vector(&at.key("texcoord"), t, 1, Vec4::W, "a texture coordinate")?;
+            current.texcoords[0] =
+                self.vector(&at.key("texcoord"), t, 1, Vec4::W, "a texture coordinate")?;
         }
         let mut vertices = Vec::with_capacity(b.vertices.len());
         for (i, v) in b.vertices.iter().enumerate() {
@@ -948,7 +1087,11 @@ impl Resolver<'_> {
         if vertices.len() < needed {
             return Err(self.err(
                 &at.key("vertices"),
-                format!("{} need at least {needed} vertices, not {}", b.primitive, vertices.len()),
+                format!(
+                    "{} need at least {needed} vertices, not {}",
+                    b.primitive,
+                    vertices.len()
+                ),
             ));
         }
         Ok(ObjectDraw {

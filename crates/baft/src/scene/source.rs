@@ -82,7 +82,11 @@ impl Source<'_> {
     /// The 1-based line of byte offset `at`.
     pub fn line_of(&self, at: usize) -> usize {
         let at = at.min(self.text.len());
-        self.text.as_bytes()[..at].iter().filter(|&&b| b == b'\n').count() + 1
+        self.text.as_bytes()[..at]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count()
+            + 1
     }
 
     /// The line where the value at `path` is written, or the nearest
@@ -134,7 +138,12 @@ mod tests {
         };
         let p = KeyPath::root().key("output").key("size");
         assert_eq!(src.line_of_path(&p), Some(2));
-        let p = KeyPath::root().key("objects").index(1).key("blocks").index(1).key("primitive");
+        let p = KeyPath::root()
+            .key("objects")
+            .index(1)
+            .key("blocks")
+            .index(1)
+            .key("primitive");
         assert_eq!(p.to_string(), "objects[1].blocks[1].primitive");
         assert_eq!(src.line_of_path(&p), Some(9));
         // A key that is not there: the nearest enclosing one.

@@ -94,7 +94,10 @@ mod tests {
     use proptest::prelude::*;
 
     fn image(w: u32, h: u32, f: impl Fn(u32, u32) -> [u8; 4]) -> TexImage {
-        let texels = (0..h).flat_map(|i| (0..w).map(move |j| (i, j))).map(|(i, j)| f(i, j)).collect();
+        let texels = (0..h)
+            .flat_map(|i| (0..w).map(move |j| (i, j)))
+            .map(|(i, j)| f(i, j))
+            .collect();
         TexImage::new(w, h, texels).unwrap()
     }
 

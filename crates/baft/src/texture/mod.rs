@@ -40,7 +40,9 @@ impl Texture {
     /// then needs `max_level` to say where it ends).
     pub fn from_levels(format: Format, levels: Vec<TexImage>) -> Result<Self> {
         let Some(first) = levels.first() else {
-            return Err(Error::Parameter("a texture needs at least one level".into()));
+            return Err(Error::Parameter(
+                "a texture needs at least one level".into(),
+            ));
         };
         let (mut w, mut h) = (first.width(), first.height());
         for (k, level) in levels.iter().enumerate().skip(1) {

@@ -212,7 +212,12 @@ const INV_255: f32 = 1.0 / 255.0;
 
 #[inline]
 fn texel_to_vec4(t: [u8; 4]) -> Vec4 {
-    Vec4::new(f32::from(t[0]), f32::from(t[1]), f32::from(t[2]), f32::from(t[3])) * INV_255
+    Vec4::new(
+        f32::from(t[0]),
+        f32::from(t[1]),
+        f32::from(t[2]),
+        f32::from(t[3]),
+    ) * INV_255
 }
 
 impl<'t> Sampler<'t> {
@@ -227,9 +232,8 @@ impl<'t> Sampler<'t> {
         let mut levels = vec![Level::new(base_image)];
         if params.min_filter.uses_mipmaps() {
             // Levels base..=q with q = min(p, max_level), p = ⌊log2 max side⌋ + base.
-            let p = base
-                + super::mipmap::full_chain_len(base_image.width(), base_image.height())
-                - 1;
+            let p =
+                base + super::mipmap::full_chain_len(base_image.width(), base_image.height()) - 1;
             let q = p.min(params.max_level as usize);
             if q < base {
                 return None;
@@ -399,7 +403,11 @@ fn wrap_coord(s: f32, n: f32, mode: Wrap) -> Wrapped {
         Wrap::MirroredRepeat => {
             let f = s.floor();
             let frac = s - f;
-            let mirrored = if (f as i64) & 1 == 1 { 1.0 - frac } else { frac };
+            let mirrored = if (f as i64) & 1 == 1 {
+                1.0 - frac
+            } else {
+                frac
+            };
             clamp_to_edge(mirrored, n)
         }
     };
@@ -526,7 +534,11 @@ mod tests {
     #[test]
     fn lod_is_log2_of_the_texel_footprint() {
         let tex = coords_texture(64, 64).with_box_mipmaps();
-        let p = params(Wrap::Repeat, MagFilter::Linear, MinFilter::LinearMipmapLinear);
+        let p = params(
+            Wrap::Repeat,
+            MagFilter::Linear,
+            MinFilter::LinearMipmapLinear,
+        );
         let smp = Sampler::new(&tex, &p, 0.0).unwrap();
         // 8 texels per pixel along x: λ = 3.
         assert!((smp.lod(8.0 / 64.0, 0.0, 0.0, 1.0 / 64.0) - 3.0).abs() < 1e-6);
@@ -534,8 +546,16 @@ mod tests {
         let l = smp.lod(3.0 / 64.0, 4.0 / 64.0, 0.0, 1.0 / 64.0);
         assert!((l - 5.0f32.log2()).abs() < 1e-6);
         // Bias adds; MIN/MAX_LOD clamp.
-        let biased = Sampler::new(&tex, &SamplerParams { lod_bias: 1.5, max_lod: 4.0, ..p }, 0.5)
-            .unwrap();
+        let biased = Sampler::new(
+            &tex,
+            &SamplerParams {
+                lod_bias: 1.5,
+                max_lod: 4.0,
+                ..p
+            },
+            0.5,
+        )
+        .unwrap();
         assert!((biased.lod(1.0 / 64.0, 0.0, 0.0, 0.0) - 2.0).abs() < 1e-6);
         assert_eq!(biased.lod(1.0, 0.0, 0.0, 0.0), 4.0);
     }
@@ -559,7 +579,11 @@ mod tests {
         assert_eq!(level_read(MinFilter::LinearMipmapNearest, 1.51), 2);
         assert_eq!(level_read(MinFilter::NearestMipmapNearest, 9.0), 3);
         // *_MIPMAP_LINEAR blends ⌊λ⌋ and ⌊λ⌋+1.
-        let p = params(Wrap::Repeat, MagFilter::Linear, MinFilter::LinearMipmapLinear);
+        let p = params(
+            Wrap::Repeat,
+            MagFilter::Linear,
+            MinFilter::LinearMipmapLinear,
+        );
         let smp = Sampler::new(&tex, &p, 0.0).unwrap();
         assert!((smp.sample(0.3, 0.3, 1.25).x * 255.0 - 12.5).abs() < 1e-3);
     }
@@ -567,7 +591,11 @@ mod tests {
     #[test]
     fn incomplete_textures_are_refused_for_mipmap_filters() {
         let tex = coords_texture(8, 8);
-        let p = params(Wrap::Repeat, MagFilter::Linear, MinFilter::LinearMipmapLinear);
+        let p = params(
+            Wrap::Repeat,
+            MagFilter::Linear,
+            MinFilter::LinearMipmapLinear,
+        );
         assert!(Sampler::new(&tex, &p, 0.0).is_none());
         let limited = SamplerParams { max_level: 0, ..p };
         assert!(Sampler::new(&tex, &limited, 0.0).is_some());

@@ -1,0 +1,273 @@
+//! The `baft` command end to end: it renders, and bad input gets one clear
+//! sentence, a non-zero exit, no panic, and leaves an existing output file
+//! untouched.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn baft(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_baft"))
+        .args(args)
+        .current_dir(repo())
+        .output()
+        .expect("baft runs")
+}
+
+/// A scratch directory holding `scene.toml` with `text`, and an existing
+/// `out.png` that a failing run must leave alone.
+struct Case {
+    dir: tempfile::TempDir,
+}
+
+const OLD_OUTPUT: &[u8] = b"an existing file that must survive";
+
+impl Case {
+    fn new(text: &str) -> Case {
+        let dir = tempfile::tempdir().expect("a temporary directory");
+        std::fs::write(dir.path().join("scene.toml"), text).expect("writable");
+        std::fs::write(dir.path().join("out.png"), OLD_OUTPUT).expect("writable");
+        Case { dir }
+    }
+
+    fn path(&self, name: &str) -> String {
+        self.dir.path().join(name).to_string_lossy().into_owned()
+    }
+
+    /// Renders the scene, expecting failure; returns the message.
+    fn fails(&self, extra: &[&str]) -> String {
+        let (scene, out) = (self.path("scene.toml"), self.path("out.png"));
+        let mut args = vec!["render", scene.as_str(), "-o", out.as_str()];
+        args.extend_from_slice(extra);
+        let output = baft(&args);
+        let stderr = String::from_utf8_lossy(&output.stderr).into_owned();
+        assert!(!output.status.success(), "expected failure, got success");
+        assert!(matches!(output.status.code(), Some(1 | 2)), "{stderr}");
+        assert!(!stderr.contains("panicked"), "{stderr}");
+        assert_eq!(stderr.trim().lines().count(), 1, "one sentence: {stderr}");
+        assert_eq!(
+            std::fs::read(self.path("out.png")).expect("still there"),
+            OLD_OUTPUT,
+            "the old output was clobbered"
+        );
+        let leftovers = std::fs::read_dir(self.dir.path())
+            .expect("listable")
+            .filter(|e| {
+                let name = e.as_ref().expect("an entry").file_name();
+                name.to_string_lossy().ends_with(".tmp")
+            })
+            .count();
+        assert_eq!(leftovers, 0, "no temporary files are left behind");
+        stderr
+    }
+}
+
+/// A valid scene with one textured quad; `{tex}` and `{pos}` are replaced.
+const QUAD: &str = r#"
+[output]
+size = [32, 32]
+
+[textures.t]
+TEX
+
+[[objects]]
+texture = "t"
+
+[[objects.blocks]]
+primitive = "quads"
+vertices = [
+    { texcoord = [0.0, 0.0], position = POS },
+    { texcoord = [1.0, 0.0], position = [1.0, -1.0] },
+    { texcoord = [1.0, 1.0], position = [1.0, 1.0] },
+    { texcoord = [0.0, 1.0], position = [-1.0, 1.0] },
+]
+"#;
+
+fn quad(tex: &str, pos: &str) -> String {
+    QUAD.replace("TEX", tex).replace("POS", pos)
+}
+
+fn good_quad() -> String {
+    quad(r#"procedural = "checkerboard""#, "[-1.0, -1.0]")
+}
+
+#[test]
+fn renders_the_textbook_cube() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("cube.png");
+    let o = baft(&[
+        "render",
+        "examples/textbook-cube.toml",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let img = image::open(&out).unwrap().to_rgb8();
+    assert_eq!(img.dimensions(), (640, 480));
+    // The background is white and the cube is not.
+    assert_eq!(img.get_pixel(0, 0).0, [255, 255, 255]);
+    assert_ne!(img.get_pixel(320, 240).0, [255, 255, 255]);
+}
+
+#[test]
+fn size_frame_and_time_select_what_is_rendered() {
+    let dir = tempfile::tempdir().unwrap();
+    let render = |name: &str, extra: &[&str]| {
+        let out = dir.path().join(name);
+        let mut args = vec![
+            "render",
+            "examples/textbook-cube.toml",
+            "-o",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let o = baft(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        image::open(&out).unwrap().to_rgb8()
+    };
+    let small = render("small.png", &["--size", "160x120"]);
+    assert_eq!(small.dimensions(), (160, 120));
+    let f0 = render("f0.png", &["--size", "160x120", "--frame", "0"]);
+    let f30 = render("f30.png", &["--size", "160x120", "--frame", "30"]);
+    let t1 = render(
+        "t1.png",
+        &["--size", "160x120", "--time", "1", "--threads", "1"],
+    );
+    assert_eq!(small, f0);
+    assert_ne!(f0, f30, "the cube turns between frames");
+    assert_eq!(f30, t1, "1 s at 30 fps is frame 30");
+}
+
+#[test]
+fn a_missing_image_names_the_file_line_and_key() {
+    let case = Case::new(&quad(r#"file = "no-such.png""#, "[-1.0, -1.0]"));
+    let msg = case.fails(&[]);
+    assert!(
+        msg.contains("scene.toml, line 6, key `textures.t.file`"),
+        "{msg}"
+    );
+    assert!(
+        msg.contains("no-such.png") && msg.contains("no such file"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn a_corrupt_image_is_an_error() {
+    let case = Case::new(&quad(r#"file = "broken.png""#, "[-1.0, -1.0]"));
+    let mut png = b"\x89PNG\r\n\x1a\n".to_vec();
+    png.extend_from_slice(b"this is not the rest of a PNG file");
+    std::fs::write(case.path("broken.png"), png).unwrap();
+    let msg = case.fails(&[]);
+    assert!(
+        msg.contains("broken.png") && msg.contains("cannot be decoded"),
+        "{msg}"
+    );
+    // No image at all, under an image's name.
+    std::fs::write(case.path("broken.png"), b"hello").unwrap();
+    let msg = case.fails(&[]);
+    assert!(msg.contains("is not an image"), "{msg}");
+}
+
+#[test]
+fn an_unknown_key_names_its_line() {
+    let text = good_quad().replace("[output]\n", "[output]\nsise = [3, 4]\n");
+    let msg = Case::new(&text).fails(&[]);
+    assert!(msg.contains("line 3"), "{msg}");
+    assert!(msg.contains("unknown key `sise`"), "{msg}");
+}
+
+#[test]
+fn a_wrong_type_names_its_line_and_key() {
+    let text = good_quad().replace("size = [32, 32]", "size = \"big\"");
+    let msg = Case::new(&text).fails(&[]);
+    assert!(
+        msg.contains("line 3") && msg.contains("output.size"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn an_unknown_name_lists_the_valid_ones() {
+    let text = good_quad().replace("[[objects]]\n", "[[objects]]\ntexture_env = \"decals\"\n");
+    let msg = Case::new(&text).fails(&[]);
+    assert!(msg.contains("objects[0].texture_env"), "{msg}");
+    assert!(
+        msg.contains("replace, modulate, decal, blend, add"),
+        "{msg}"
+    );
+    let text = good_quad().replace("texture = \"t\"", "texture = \"q\"");
+    let msg = Case::new(&text).fails(&[]);
+    assert!(msg.contains("no texture named `q` (defined: t)"), "{msg}");
+}
+
+#[test]
+fn nan_coordinates_are_refused() {
+    let msg = Case::new(&quad(r#"procedural = "checkerboard""#, "[nan, -1.0]")).fails(&[]);
+    assert!(
+        msg.contains("objects[0].blocks[0].vertices[0].position[0]"),
+        "{msg}"
+    );
+    assert!(msg.contains("finite"), "{msg}");
+    let msg = Case::new(&quad(r#"procedural = "checkerboard""#, "[-1.0, inf]")).fails(&[]);
+    assert!(msg.contains("position[1]"), "{msg}");
+}
+
+#[test]
+fn zero_and_absurd_sizes_are_refused() {
+    let case = Case::new(&good_quad());
+    for size in ["0x10", "100000x100000", "640", "axb"] {
+        let msg = case.fails(&["--size", size]);
+        assert!(msg.contains(size), "{msg}");
+    }
+    let msg = Case::new(&good_quad().replace("[32, 32]", "[100000, 100000]")).fails(&[]);
+    assert!(
+        msg.contains("output.size") && msg.contains("larger"),
+        "{msg}"
+    );
+    let msg = Case::new(&good_quad().replace("[32, 32]", "[0, 32]")).fails(&[]);
+    assert!(msg.contains("output.size"), "{msg}");
+}
+
+#[test]
+fn an_empty_scene_is_an_error() {
+    let msg = Case::new("").fails(&[]);
+    assert!(msg.contains("no objects"), "{msg}");
+    let msg = Case::new("[output]\nsize = [8, 8]\n").fails(&[]);
+    assert!(msg.contains("no objects"), "{msg}");
+    let msg = Case::new("[[objects]]\n").fails(&[]);
+    assert!(msg.contains("needs a `cube` or `blocks`"), "{msg}");
+}
+
+#[test]
+fn a_missing_scene_and_a_bad_output_name_are_errors() {
+    let case = Case::new(&good_quad());
+    let msg = {
+        let out = case.path("out.png");
+        let o = baft(&["render", "no/such/scene.toml", "-o", &out]);
+        assert_eq!(o.status.code(), Some(1));
+        String::from_utf8_lossy(&o.stderr).into_owned()
+    };
+    assert!(msg.contains("no/such/scene.toml"), "{msg}");
+    let scene = case.path("scene.toml");
+    let o = baft(&["render", &scene, "-o", &case.path("out.jpg")]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("PNG"));
+    // An output in a directory that does not exist.
+    let o = baft(&["render", &scene, "-o", &case.path("missing/out.png")]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("panicked"));
+}
+
+#[test]
+fn a_successful_render_replaces_the_old_output() {
+    let case = Case::new(&good_quad());
+    let (scene, out) = (case.path("scene.toml"), case.path("out.png"));
+    let o = baft(&["render", &scene, "-o", &out]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let img = image::open(&out).unwrap().to_rgb8();
+    assert_eq!(img.dimensions(), (32, 32));
+}

@@ -1,0 +1,58 @@
+//! Whole-frame benchmarks: frames per second and pixels per second of
+//! scenes at 1920x1080, with 1 and 2 threads.
+//!
+//!   cargo bench -p baft --bench render
+//!
+//! Criterion reports the time per frame (frames/s is its inverse) and the
+//! throughput in screen pixels per second ("Melem/s" = Mpixels/s). Each
+//! iteration renders the next animation frame, so poses differ and nothing
+//! is cached between frames but the textures.
+
+use std::path::Path;
+
+use baft::Renderer;
+use baft::scene::{RenderOptions, Scene};
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+
+const SIZE: (u32, u32) = (1920, 1080);
+
+fn scene(name: &str) -> Scene {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(name);
+    Scene::load(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn frames(c: &mut Criterion) {
+    let scenes = [
+        ("textbook-cube", "examples/textbook-cube.toml"),
+        (
+            "floor-trilinear",
+            "examples/reference/floor_mandrill_mipmap.toml",
+        ),
+    ];
+    let mut group = c.benchmark_group("frame-1920x1080");
+    group.throughput(Throughput::Elements(u64::from(SIZE.0 * SIZE.1)));
+    group.sample_size(30);
+    for (name, file) in scenes {
+        let scene = scene(file);
+        for threads in [1, 2] {
+            let renderer = Renderer::new(threads).expect("a thread pool");
+            let mut frame = 0.0;
+            group.bench_function(BenchmarkId::new(name, format!("{threads}-threads")), |b| {
+                b.iter(|| {
+                    frame += 1.0;
+                    let options = RenderOptions {
+                        size: Some(SIZE),
+                        frame,
+                    };
+                    scene.render(&options, &renderer).expect("renders")
+                })
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, frames);
+criterion_main!(benches);

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Regenerates every picture under docs/images/ from the examples, with baft itself.
+#   bash docs/render-pictures.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cargo build --release --quiet
+baft=target/release/baft
+out=docs/images
+mkdir -p "$out"
+render() { "$baft" render "$@"; echo "  $out/$(basename "${@: -1}")"; }
+
+render examples/textbook-cube.toml -o "$out/textbook-cube.png"
+render examples/textbook-cube.toml --frame 40 -o "$out/textbook-cube-frame40.png"
+render examples/fake-sphere.toml -o "$out/fake-sphere.png"
+render examples/wrap-modes.toml -o "$out/wrap-modes.png"
+render examples/filtering.toml -o "$out/filtering.png"
+for scene in quad_fakesphere cube_t0 floor_nearest floor_linear floor_mipmap floor_mandrill_mipmap wrap_modes; do
+  render "examples/reference/$scene.toml" -o "$out/reference-$scene.png"
+done
