@@ -9,7 +9,9 @@
 
 use glam::{Vec3, Vec4};
 
-use super::state::{AlphaTest, Blend, BlendFactor, DepthState, DrawState, TexEnv, TexEnvMode};
+use super::state::{
+    AlphaTest, Blend, BlendFactor, CompareFunc, DepthState, DrawState, TexEnv, TexEnvMode,
+};
 use super::vertex::Layout;
 use crate::light::{Lighting, Shade};
 use crate::texture::{Format, MagFilter, MinFilter, Sampler};
@@ -31,7 +33,7 @@ pub(crate) struct Shader<'f> {
     pub secondary: Option<usize>,
     /// Per-pixel lighting: the lighting and where normal and eye position sit.
     pub lighting: Option<(&'f Lighting, usize)>,
-    pub alpha_test: Option<AlphaTest>,
+    pub alpha_test: Option<PreparedAlphaTest>,
     pub depth: DepthState,
     pub blend: Option<Blend>,
     pub color_mask: [bool; 4],
@@ -67,7 +69,7 @@ impl<'f> Shader<'f> {
             units,
             secondary: layout.secondary,
             lighting: state.lighting.as_ref().zip(layout.normal_eye),
-            alpha_test: state.alpha_test,
+            alpha_test: state.alpha_test.as_ref().map(PreparedAlphaTest::new),
             depth: state.depth,
             blend: state.blend,
             color_mask: state.color_mask,
@@ -179,10 +181,35 @@ pub(crate) fn blend(b: &Blend, src: Vec4, dst: Vec4) -> Vec4 {
     (src * sf + dst * df).clamp(Vec4::ZERO, Vec4::ONE)
 }
 
-/// The alpha test (GL 1.5 §4.1.4); the reference is clamped to [0, 1].
+/// The alpha test (GL 1.5 §4.1.4), prepared: the reference clamped to
+/// [0, 1] and converted to the framebuffer's 8-bit fixed point, as the spec
+/// says; the fragment's alpha is rounded to the same fixed point before the
+/// comparison. (Compared in floating point, an alpha of 128/255 would pass
+/// GREATER 0.5, which GL's 128 > 128 does not.)
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct PreparedAlphaTest {
+    func: CompareFunc,
+    reference: f32,
+}
+
+impl PreparedAlphaTest {
+    fn new(test: &AlphaTest) -> Self {
+        PreparedAlphaTest {
+            func: test.func,
+            reference: unorm8_level(test.reference),
+        }
+    }
+
+    #[inline]
+    pub fn passes(&self, alpha: f32) -> bool {
+        self.func.test(unorm8_level(alpha), self.reference)
+    }
+}
+
+/// `v` in [0, 1] as the nearest of the 256 levels of an 8-bit channel.
 #[inline]
-pub(crate) fn alpha_passes(test: &AlphaTest, alpha: f32) -> bool {
-    test.func.test(alpha, test.reference.clamp(0.0, 1.0))
+fn unorm8_level(v: f32) -> f32 {
+    (v.clamp(0.0, 1.0) * 255.0 + 0.5).floor()
 }
 
 #[cfg(test)]
@@ -260,6 +287,22 @@ mod tests {
         assert!(close(a, [0.7, 0.65, 1.0, 0.4]));
         let a = env(TexEnvMode::Add, Format::Intensity, t);
         assert!(close(a, [0.7, 0.45, 1.0, 0.7]));
+    }
+
+    #[test]
+    fn the_alpha_test_compares_in_8_bit_fixed_point() {
+        let test = |func, reference| PreparedAlphaTest::new(&AlphaTest { func, reference });
+        let a128 = 128.0 / 255.0;
+        assert!(
+            !test(CompareFunc::Greater, 0.5).passes(a128),
+            "128 > 128 fails"
+        );
+        assert!(test(CompareFunc::Equal, 0.5).passes(a128));
+        assert!(test(CompareFunc::Greater, 0.5).passes(129.0 / 255.0));
+        assert!(
+            test(CompareFunc::Less, 2.0).passes(0.99),
+            "the reference is clamped"
+        );
     }
 
     #[test]

@@ -16,7 +16,7 @@
 
 use glam::Vec4;
 
-use super::fragment::{Shader, alpha_passes, blend, tex_env};
+use super::fragment::{Shader, blend, tex_env};
 use super::setup::{Plane, Triangle, eval};
 use super::target::to_unorm8;
 use super::vertex::{COLOR, MAX_VARYINGS};
@@ -153,7 +153,7 @@ fn quad(
             color = (color + sec.truncate().extend(0.0)).min(Vec4::ONE);
         }
         if let Some(test) = &shader.alpha_test
-            && !alpha_passes(test, color.w)
+            && !test.passes(color.w)
         {
             continue;
         }
