@@ -3,8 +3,9 @@
 //!
 //!   cargo bench -p baft --bench render
 //!
-//! Criterion reports the time per frame (frames/s is its inverse) and the
-//! throughput in screen pixels per second ("Melem/s" = Mpixels/s). Each
+//! Two groups measure the same renders: `mpixels` reports screen pixels per
+//! second ("Melem/s" = Mpixels/s), `fps` frames per second ("elem/s" =
+//! frames/s); both also give the time per frame. Each
 //! iteration renders the next animation frame, so poses differ and nothing
 //! is cached between frames but the textures.
 
@@ -31,27 +32,31 @@ fn frames(c: &mut Criterion) {
             "examples/reference/floor_mandrill_mipmap.toml",
         ),
     ];
-    let mut group = c.benchmark_group("frame-1920x1080");
-    group.throughput(Throughput::Elements(u64::from(SIZE.0 * SIZE.1)));
-    group.sample_size(30);
-    for (name, file) in scenes {
-        let scene = scene(file);
-        for threads in [1, 2] {
-            let renderer = Renderer::new(threads).expect("a thread pool");
-            let mut frame = 0.0;
-            group.bench_function(BenchmarkId::new(name, format!("{threads}-threads")), |b| {
-                b.iter(|| {
-                    frame += 1.0;
-                    let options = RenderOptions {
-                        size: Some(SIZE),
-                        frame,
-                    };
-                    scene.render(&options, &renderer).expect("renders")
-                })
-            });
+    let pixels = u64::from(SIZE.0 * SIZE.1);
+    for (group_name, per_frame, samples) in [("mpixels", pixels, 30), ("fps", 1, 10)] {
+        let mut group = c.benchmark_group(format!("{group_name}-1920x1080"));
+        group.throughput(Throughput::Elements(per_frame));
+        group.sample_size(samples);
+        for (name, file) in scenes {
+            let scene = scene(file);
+            for threads in [1, 2] {
+                let renderer = Renderer::new(threads).expect("a thread pool");
+                let mut frame = 0.0;
+                let id = BenchmarkId::new(name, format!("{threads}-threads"));
+                group.bench_function(id, |b| {
+                    b.iter(|| {
+                        frame += 1.0;
+                        let options = RenderOptions {
+                            size: Some(SIZE),
+                            frame,
+                        };
+                        scene.render(&options, &renderer).expect("renders")
+                    })
+                });
+            }
         }
+        group.finish();
     }
-    group.finish();
 }
 
 criterion_group!(benches, frames);

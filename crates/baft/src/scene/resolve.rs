@@ -1030,6 +1030,29 @@ impl Resolver<'_> {
             .collect()
     }
 
+    /// Sets the current colour, normal and texture coordinate that are given
+    /// (`glColor`, `glNormal`, `glTexCoord`).
+    fn attributes(
+        &self,
+        at: &KeyPath,
+        current: &mut Vertex,
+        color: Option<&[f64]>,
+        normal: Option<[f64; 3]>,
+        texcoord: Option<&[f64]>,
+    ) -> Result<()> {
+        if let Some(c) = color {
+            current.color = self.color(&at.key("color"), c)?;
+        }
+        if let Some(n) = normal {
+            current.normal = self.vec3(&at.key("normal"), n)?.as_vec3();
+        }
+        if let Some(t) = texcoord {
+            current.texcoords[0] =
+                self.vector(&at.key("texcoord"), t, 1, Vec4::W, "a texture coordinate")?;
+        }
+        Ok(())
+    }
+
     fn block(
         &self,
         b: &f::Block,
@@ -1050,29 +1073,23 @@ impl Resolver<'_> {
         };
         // GL's current state: each attribute persists until a vertex changes it.
         let mut current = Vertex::new(0.0, 0.0, 0.0).color(color);
-        if let Some(c) = &b.color {
-            current.color = self.color(&at.key("color"), c)?;
-        }
-        if let Some(n) = b.normal {
-            current.normal = self.vec3(&at.key("normal"), n)?.as_vec3();
-        }
-        if let Some(t) = &b.texcoord {
-            current.texcoords[0] =
-                self.vector(&at.key("texcoord"), t, 1, Vec4::W, "a texture coordinate")?;
-        }
+        self.attributes(
+            at,
+            &mut current,
+            b.color.as_deref(),
+            b.normal,
+            b.texcoord.as_deref(),
+        )?;
         let mut vertices = Vec::with_capacity(b.vertices.len());
         for (i, v) in b.vertices.iter().enumerate() {
             let vat = at.key("vertices").index(i);
-            if let Some(c) = &v.color {
-                current.color = self.color(&vat.key("color"), c)?;
-            }
-            if let Some(n) = v.normal {
-                current.normal = self.vec3(&vat.key("normal"), n)?.as_vec3();
-            }
-            if let Some(t) = &v.texcoord {
-                current.texcoords[0] =
-                    self.vector(&vat.key("texcoord"), t, 1, Vec4::W, "a texture coordinate")?;
-            }
+            self.attributes(
+                &vat,
+                &mut current,
+                v.color.as_deref(),
+                v.normal,
+                v.texcoord.as_deref(),
+            )?;
             // glVertex2f/3f/4f: z = 0 and w = 1 unless given.
             let p = self.vector(&vat.key("position"), &v.position, 2, Vec4::W, "a position")?;
             vertices.push(Vertex {

@@ -324,8 +324,8 @@ impl<'t> Sampler<'t> {
                 if lambda >= q as f32 {
                     return self.filter_level(q, s, t);
                 }
-                let d1 = lambda.floor() as usize;
-                let f = lambda - lambda.floor();
+                let d1 = floor(lambda) as usize;
+                let f = lambda - floor(lambda);
                 let t1 = self.filter_level(d1, s, t);
                 let t2 = self.filter_level(d1 + 1, s, t);
                 t1 + (t2 - t1) * f
@@ -363,7 +363,7 @@ impl<'t> Sampler<'t> {
     fn linear(&self, level: &Level<'_>, s: f32, t: f32) -> Vec4 {
         let u = wrap_coord(s, level.fwidth, self.wrap_s).u - 0.5;
         let v = wrap_coord(t, level.fheight, self.wrap_t).u - 0.5;
-        let (fu, fv) = (u.floor(), v.floor());
+        let (fu, fv) = (floor(u), floor(v));
         let (alpha, beta) = (u - fu, v - fv);
         let (mut i0, mut j0) = (fu as i32, fv as i32);
         let (mut i1, mut j1) = (i0 + 1, j0 + 1);
@@ -396,12 +396,12 @@ struct Wrapped {
 #[inline]
 fn wrap_coord(s: f32, n: f32, mode: Wrap) -> Wrapped {
     let s = match mode {
-        Wrap::Repeat => s - s.floor(),
+        Wrap::Repeat => s - floor(s),
         Wrap::Clamp => s.clamp(0.0, 1.0),
         Wrap::ClampToEdge => clamp_to_edge(s, n),
         Wrap::ClampToBorder => s.clamp(-0.5 / n, 1.0 + 0.5 / n),
         Wrap::MirroredRepeat => {
-            let f = s.floor();
+            let f = floor(s);
             let frac = s - f;
             let mirrored = if (f as i64) & 1 == 1 {
                 1.0 - frac
@@ -429,8 +429,20 @@ fn nearest_index(w: Wrapped) -> i32 {
         // u = N: the last texel, not the one past it.
         (w.u as i32) - 1
     } else {
-        w.u.floor() as i32
+        floor(w.u) as i32
     }
+}
+
+/// `x.floor()` without a call: on x86-64 before SSE4.1, `f32::floor` is a
+/// call into libm (5% of a textured frame, measured with perf). Values of
+/// 2^23 and beyond are integers already; NaN gives 0.
+#[inline]
+fn floor(x: f32) -> f32 {
+    if x.abs() >= 8_388_608.0 {
+        return x;
+    }
+    let t = x as i32 as f32;
+    if t > x { t - 1.0 } else { t }
 }
 
 #[cfg(test)]
@@ -460,6 +472,15 @@ mod tests {
 
     fn texel_of(v: Vec4) -> (u8, u8) {
         ((v.x * 255.0).round() as u8, (v.y * 255.0).round() as u8)
+    }
+
+    #[test]
+    fn floor_agrees_with_the_standard_library() {
+        for x in [
+            0.0f32, -0.0, 0.5, -0.5, 1.0, -1.0, 2.75, -2.75, 1e7, -1e7, 3e9, -3e9, 8388607.5,
+        ] {
+            assert_eq!(floor(x), x.floor(), "{x}");
+        }
     }
 
     #[test]
