@@ -14,6 +14,9 @@ render examples/textbook-cube.toml --frame 40 -o "$out/textbook-cube-frame40.png
 render examples/fake-sphere.toml -o "$out/fake-sphere.png"
 render examples/wrap-modes.toml -o "$out/wrap-modes.png"
 render examples/filtering.toml -o "$out/filtering.png"
+render examples/texture-environments.toml -o "$out/texture-environments.png"
+render examples/lighting.toml -o "$out/lighting.png"
+render examples/inside-the-cube.toml -o "$out/inside-the-cube.png"
 for scene in quad_fakesphere cube_t0 floor_nearest floor_linear floor_mipmap floor_mandrill_mipmap wrap_modes; do
   render "examples/reference/$scene.toml" -o "$out/reference-$scene.png"
 done

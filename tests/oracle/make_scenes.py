@@ -648,8 +648,8 @@ scene(name="triangle_behind_eye",
 
 # 3. texture environments -------------------------------------------------------------------
 MANDRILL_LIN = dict(file="assets/textures/mandrill.bmp", format="rgb", mag_filter="linear", min_filter="linear")
-RGBA_LIN = dict(file="tests/scenes/textures/rgba_disc.png", format="rgba", mag_filter="linear", min_filter="linear")
-LUM_LIN = dict(file="tests/scenes/textures/luminance_rings.png", format="luminance", mag_filter="linear",
+RGBA_LIN = dict(file="assets/textures/generated/rgba_disc.png", format="rgba", mag_filter="linear", min_filter="linear")
+LUM_LIN = dict(file="assets/textures/generated/luminance_rings.png", format="luminance", mag_filter="linear",
                min_filter="linear")
 SUB = ((0.25, 0.3), (0.5, 0.55))  # 128 x 128 mandrill texels: magnified on these quads
 # Corner colours of the vertex-coloured quads. They are an affine function of the position
