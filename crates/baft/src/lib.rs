@@ -36,6 +36,37 @@
 
 #![forbid(unsafe_code)]
 
+/// A fixed-function enum whose values have scene-file names: the enum, its
+/// `NAMES` (in declaration order), `parse` and `name`.
+macro_rules! named_enum {
+    ($(#[$m:meta])* $name:ident { $($(#[$vm:meta])* $variant:ident = $text:literal),+ $(,)? }) => {
+        $(#[$m])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum $name { $($(#[$vm])* $variant),+ }
+
+        impl $name {
+            /// Every value, in declaration order.
+            pub const ALL: &'static [$name] = &[$($name::$variant),+];
+
+            /// The names scene files use, in declaration order.
+            pub const NAMES: &'static [&'static str] = &[$($text),+];
+
+            /// Parses one of [`Self::NAMES`].
+            pub fn parse(name: &str) -> Option<Self> {
+                match name {
+                    $($text => Some($name::$variant),)+
+                    _ => None,
+                }
+            }
+
+            /// The name [`Self::parse`] accepts for this value.
+            pub fn name(self) -> &'static str {
+                match self { $($name::$variant => $text),+ }
+            }
+        }
+    };
+}
+
 pub mod error;
 pub mod light;
 pub mod mesh;

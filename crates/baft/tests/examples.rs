@@ -28,9 +28,15 @@ fn every_example_renders_a_picture() {
             size: Some((96, 64)),
             frame: 3.0,
         };
-        let target = scene.render(&options, &renderer).unwrap_or_else(|e| panic!("{e}"));
+        let target = scene
+            .render(&options, &renderer)
+            .unwrap_or_else(|e| panic!("{e}"));
         let first = target.pixels()[0];
         let varied = target.pixels().iter().filter(|p| **p != first).count();
-        assert!(varied > 96 * 64 / 20, "{} renders an almost uniform image", file.display());
+        assert!(
+            varied > 96 * 64 / 20,
+            "{} renders an almost uniform image",
+            file.display()
+        );
     }
 }

@@ -9,35 +9,19 @@
 
 use glam::{Vec2, Vec3};
 
-/// A face of the cube, in the lecture's drawing order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum CubeFace {
-    Top,
-    Right,
-    Front,
-    Back,
-    Left,
-    Bottom,
+named_enum! {
+    /// A face of the cube, in the lecture's drawing order.
+    CubeFace {
+        Top = "top",
+        Right = "right",
+        Front = "front",
+        Back = "back",
+        Left = "left",
+        Bottom = "bottom",
+    }
 }
 
 impl CubeFace {
-    /// All faces in drawing order.
-    pub const ALL: [CubeFace; 6] = [
-        CubeFace::Top,
-        CubeFace::Right,
-        CubeFace::Front,
-        CubeFace::Back,
-        CubeFace::Left,
-        CubeFace::Bottom,
-    ];
-
-    pub const NAMES: &'static [&'static str] = &["top", "right", "front", "back", "left", "bottom"];
-
-    pub fn parse(name: &str) -> Option<Self> {
-        let k = Self::NAMES.iter().position(|n| *n == name)?;
-        Some(Self::ALL[k])
-    }
-
     /// The outward normal.
     pub fn normal(self) -> Vec3 {
         match self {
@@ -98,7 +82,7 @@ mod tests {
 
     #[test]
     fn faces_wind_counter_clockwise_seen_from_outside() {
-        for face in CubeFace::ALL {
+        for &face in CubeFace::ALL {
             let [a, b, c, d] = face.corners(1.0);
             for n in [(b - a).cross(c - a), (c - a).cross(d - a)] {
                 assert!(n.normalize().abs_diff_eq(face.normal(), 1e-6), "{face:?}");

@@ -227,7 +227,7 @@ impl<'s> Setup<'s> {
         }
         let inv_w = plane(screen[0].inv_w, screen[1].inv_w, screen[2].inv_w);
 
-        let flat = if self.flat { self.flat_count() } else { 0 };
+        let flat = if self.flat { self.layout.colors() } else { 0 };
         let at = planes.len() as u32;
         for k in 0..self.layout.interpolated {
             let val = v.each_ref().map(|cv| cv.var[k]);

@@ -8,32 +8,6 @@ use glam::{Mat4, Vec4};
 use crate::light::Lighting;
 use crate::texture::{SamplerParams, Texture};
 
-macro_rules! named_enum {
-    ($(#[$m:meta])* $name:ident { $($(#[$vm:meta])* $variant:ident = $text:literal),+ $(,)? }) => {
-        $(#[$m])*
-        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-        pub enum $name { $($(#[$vm])* $variant),+ }
-
-        impl $name {
-            /// The names scene files use, in declaration order.
-            pub const NAMES: &'static [&'static str] = &[$($text),+];
-
-            /// Parses one of [`Self::NAMES`].
-            pub fn parse(name: &str) -> Option<Self> {
-                match name {
-                    $($text => Some($name::$variant),)+
-                    _ => None,
-                }
-            }
-
-            /// The name [`Self::parse`] accepts for this value.
-            pub fn name(self) -> &'static str {
-                match self { $($name::$variant => $text),+ }
-            }
-        }
-    };
-}
-
 named_enum! {
     /// A comparison for the depth and alpha tests (`glDepthFunc`, `glAlphaFunc`).
     CompareFunc {
@@ -96,38 +70,16 @@ named_enum! {
     }
 }
 
-/// The primitives of `glBegin` that make polygons.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Primitive {
-    Triangles,
-    TriangleStrip,
-    TriangleFan,
-    Quads,
-    QuadStrip,
-    /// One convex polygon, drawn as a fan from its first vertex.
-    Polygon,
-}
-
-impl Primitive {
-    pub const NAMES: &'static [&'static str] = &[
-        "triangles",
-        "triangle_strip",
-        "triangle_fan",
-        "quads",
-        "quad_strip",
-        "polygon",
-    ];
-
-    pub fn parse(name: &str) -> Option<Self> {
-        Some(match name {
-            "triangles" => Primitive::Triangles,
-            "triangle_strip" => Primitive::TriangleStrip,
-            "triangle_fan" => Primitive::TriangleFan,
-            "quads" => Primitive::Quads,
-            "quad_strip" => Primitive::QuadStrip,
-            "polygon" => Primitive::Polygon,
-            _ => return None,
-        })
+named_enum! {
+    /// The primitives of `glBegin` that make polygons.
+    Primitive {
+        Triangles = "triangles",
+        TriangleStrip = "triangle_strip",
+        TriangleFan = "triangle_fan",
+        Quads = "quads",
+        QuadStrip = "quad_strip",
+        /// One convex polygon, drawn as a fan from its first vertex.
+        Polygon = "polygon",
     }
 }
 

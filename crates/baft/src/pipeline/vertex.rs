@@ -117,6 +117,14 @@ impl Layout {
 }
 
 impl Layout {
+    /// How many leading varyings are colours: the primary colour and, right
+    /// after it, the secondary colour if there is one (what flat shading
+    /// holds constant).
+    pub fn colors(&self) -> usize {
+        debug_assert!(self.secondary.is_none_or(|at| at == COLOR + 4));
+        if self.secondary.is_some() { 8 } else { 4 }
+    }
+
     /// Copies the colour varyings (primary, secondary, back) of `from` to `to`.
     pub fn copy_colors(&self, from: &[f32; MAX_VARYINGS], to: &mut [f32; MAX_VARYINGS]) {
         to[COLOR..COLOR + 4].copy_from_slice(&from[COLOR..COLOR + 4]);

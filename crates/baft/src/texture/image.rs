@@ -21,49 +21,27 @@ use crate::error::{Error, Result};
 /// The largest texture side baft accepts (llvmpipe's `GL_MAX_TEXTURE_SIZE`).
 pub const MAX_TEXTURE_SIZE: u32 = 16384;
 
-/// A GL base internal format (GL 1.5 table 3.15): which of the texel's
-/// components are meaningful, which decides the texture environment's
-/// result (table 3.22).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Format {
-    /// `A`: colour comes from the fragment, alpha from the texture.
-    Alpha,
-    /// `L`: one grey value, used as R = G = B.
-    Luminance,
-    /// `L, A`.
-    LuminanceAlpha,
-    /// `I`: one value used for R, G, B and A.
-    Intensity,
-    /// `R, G, B`.
-    Rgb,
-    /// `R, G, B, A`.
-    Rgba,
+named_enum! {
+    /// A GL base internal format (GL 1.5 table 3.15): which of the texel's
+    /// components are meaningful, which decides the texture environment's
+    /// result (table 3.22).
+    Format {
+        /// `A`: colour comes from the fragment, alpha from the texture.
+        Alpha = "alpha",
+        /// `L`: one grey value, used as R = G = B.
+        Luminance = "luminance",
+        /// `L, A`.
+        LuminanceAlpha = "luminance_alpha",
+        /// `I`: one value used for R, G, B and A.
+        Intensity = "intensity",
+        /// `R, G, B`.
+        Rgb = "rgb",
+        /// `R, G, B, A`.
+        Rgba = "rgba",
+    }
 }
 
 impl Format {
-    /// Parses a format name as written in scene files (`"rgb"`, `"luminance"`, …).
-    pub fn parse(name: &str) -> Option<Self> {
-        Some(match name {
-            "alpha" => Format::Alpha,
-            "luminance" => Format::Luminance,
-            "luminance_alpha" => Format::LuminanceAlpha,
-            "intensity" => Format::Intensity,
-            "rgb" => Format::Rgb,
-            "rgba" => Format::Rgba,
-            _ => return None,
-        })
-    }
-
-    /// The names [`Format::parse`] accepts.
-    pub const NAMES: &'static [&'static str] = &[
-        "alpha",
-        "luminance",
-        "luminance_alpha",
-        "intensity",
-        "rgb",
-        "rgba",
-    ];
-
     /// Converts an RGBA texel to this format's stored form: the components
     /// the format does not have take GL's defaults (table 3.21: missing
     /// colour is 0, missing alpha is 1); luminance is taken from red, as

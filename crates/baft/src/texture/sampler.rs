@@ -26,95 +26,41 @@ use glam::Vec4;
 use super::Texture;
 use super::image::TexImage;
 
-/// A wrap mode (GL 1.5 §3.8.7), set separately for s and t.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Wrap {
-    /// The integer part of the coordinate is ignored: the texture tiles.
-    Repeat,
-    /// The coordinate is clamped to [0, 1]; LINEAR then blends the edge
-    /// texels with the border colour.
-    Clamp,
-    /// Clamped to [1/2N, 1 − 1/2N]: filtering never reaches the border.
-    ClampToEdge,
-    /// Clamped to [−1/2N, 1 + 1/2N]: outside the texture is the border colour.
-    ClampToBorder,
-    /// Tiles, every other copy mirrored; then clamped as `ClampToEdge`.
-    MirroredRepeat,
-}
-
-/// The magnification filter (GL 1.5 §3.8.9).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum MagFilter {
-    Nearest,
-    Linear,
-}
-
-/// The minification filter (GL 1.5 §3.8.8).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum MinFilter {
-    Nearest,
-    Linear,
-    NearestMipmapNearest,
-    LinearMipmapNearest,
-    NearestMipmapLinear,
-    LinearMipmapLinear,
-}
-
-impl Wrap {
-    pub const NAMES: &'static [&'static str] = &[
-        "repeat",
-        "clamp",
-        "clamp_to_edge",
-        "clamp_to_border",
-        "mirrored_repeat",
-    ];
-
-    pub fn parse(name: &str) -> Option<Self> {
-        Some(match name {
-            "repeat" => Wrap::Repeat,
-            "clamp" => Wrap::Clamp,
-            "clamp_to_edge" => Wrap::ClampToEdge,
-            "clamp_to_border" => Wrap::ClampToBorder,
-            "mirrored_repeat" => Wrap::MirroredRepeat,
-            _ => return None,
-        })
+named_enum! {
+    /// A wrap mode (GL 1.5 §3.8.7), set separately for s and t.
+    Wrap {
+        /// The integer part of the coordinate is ignored: the texture tiles.
+        Repeat = "repeat",
+        /// The coordinate is clamped to [0, 1]; LINEAR then blends the edge
+        /// texels with the border colour.
+        Clamp = "clamp",
+        /// Clamped to [1/2N, 1 − 1/2N]: filtering never reaches the border.
+        ClampToEdge = "clamp_to_edge",
+        /// Clamped to [−1/2N, 1 + 1/2N]: outside is the border colour.
+        ClampToBorder = "clamp_to_border",
+        /// Tiles, every other copy mirrored; then clamped as `ClampToEdge`.
+        MirroredRepeat = "mirrored_repeat",
     }
 }
 
-impl MagFilter {
-    pub const NAMES: &'static [&'static str] = &["nearest", "linear"];
+named_enum! {
+    /// The magnification filter (GL 1.5 §3.8.9).
+    MagFilter { Nearest = "nearest", Linear = "linear" }
+}
 
-    pub fn parse(name: &str) -> Option<Self> {
-        Some(match name {
-            "nearest" => MagFilter::Nearest,
-            "linear" => MagFilter::Linear,
-            _ => return None,
-        })
+named_enum! {
+    /// The minification filter (GL 1.5 §3.8.8).
+    MinFilter {
+        Nearest = "nearest",
+        Linear = "linear",
+        NearestMipmapNearest = "nearest_mipmap_nearest",
+        LinearMipmapNearest = "linear_mipmap_nearest",
+        NearestMipmapLinear = "nearest_mipmap_linear",
+        LinearMipmapLinear = "linear_mipmap_linear",
     }
 }
 
 impl MinFilter {
-    pub const NAMES: &'static [&'static str] = &[
-        "nearest",
-        "linear",
-        "nearest_mipmap_nearest",
-        "linear_mipmap_nearest",
-        "nearest_mipmap_linear",
-        "linear_mipmap_linear",
-    ];
-
-    pub fn parse(name: &str) -> Option<Self> {
-        Some(match name {
-            "nearest" => MinFilter::Nearest,
-            "linear" => MinFilter::Linear,
-            "nearest_mipmap_nearest" => MinFilter::NearestMipmapNearest,
-            "linear_mipmap_nearest" => MinFilter::LinearMipmapNearest,
-            "nearest_mipmap_linear" => MinFilter::NearestMipmapLinear,
-            "linear_mipmap_linear" => MinFilter::LinearMipmapLinear,
-            _ => return None,
-        })
-    }
-
     /// Whether this filter reads mip levels other than the base level.
     pub fn uses_mipmaps(self) -> bool {
         !matches!(self, MinFilter::Nearest | MinFilter::Linear)
