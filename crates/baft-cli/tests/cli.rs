@@ -233,6 +233,12 @@ fn zero_and_absurd_sizes_are_refused() {
 }
 
 #[test]
+fn an_absurd_thread_count_is_an_error() {
+    let msg = Case::new(&good_quad()).fails(&["--threads", "100000"]);
+    assert!(msg.contains("100000 threads"), "{msg}");
+}
+
+#[test]
 fn an_empty_scene_is_an_error() {
     let msg = Case::new("").fails(&[]);
     assert!(msg.contains("no objects"), "{msg}");

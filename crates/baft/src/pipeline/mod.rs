@@ -123,14 +123,23 @@ impl Frame {
     }
 }
 
+/// The most worker threads a [`Renderer`] starts.
+pub const MAX_THREADS: usize = 1024;
+
 /// Rasterizes frames on a pool of threads.
 pub struct Renderer {
     pool: rayon::ThreadPool,
 }
 
 impl Renderer {
-    /// A renderer with `threads` worker threads (0: one per core).
+    /// A renderer with `threads` worker threads (0: one per core), at most
+    /// [`MAX_THREADS`].
     pub fn new(threads: usize) -> Result<Self> {
+        if threads > MAX_THREADS {
+            return Err(Error::Limits(format!(
+                "{threads} threads are more than baft starts (at most {MAX_THREADS})"
+            )));
+        }
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
