@@ -804,15 +804,18 @@ scene(name="light_separate_specular",
                     blocks=[grid(8, 2.0, wave, texcoords=True)])])
 
 
-def cylinder(n_around, n_up, radius, y0, y1, a0, a1):
+def cylinder(n_around, n_up, radius, y0, y1, a0, a1, texcoords=False):
     """Part of a cylinder about the y axis, angles a0..a1 (degrees, from +z towards +x),
-    outward normals, counter-clockwise seen from outside."""
+    outward normals, counter-clockwise seen from outside; texcoords (2i/n_around, j/n_up)."""
     vs = []
     def v(i, j):
         a = math.radians(a0 + (a1 - a0) * i / n_around)
         y = y0 + (y1 - y0) * j / n_up
-        return {"position": [radius * math.sin(a), y, radius * math.cos(a)],
-                "normal": [math.sin(a), 0.0, math.cos(a)]}
+        out = {"position": [radius * math.sin(a), y, radius * math.cos(a)],
+               "normal": [math.sin(a), 0.0, math.cos(a)]}
+        if texcoords:
+            out["texcoord"] = [2.0 * i / n_around, j / n_up]
+        return out
     for j in range(n_up):
         for i in range(n_around):
             p, q, r, s = v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1)
@@ -831,6 +834,22 @@ scene(name="light_two_sided", title="two-sided lighting: a 3/4 cylinder shows it
                                 emission=(0, 0, 0), shininess=1)},
       objects=[dict(name="cylinder", lighting=True, material="outside", back_material="inside",
                     blocks=[cylinder(18, 4, 1.2, -1.0, 1.0, 80, 350)])])
+
+scene(name="light_two_sided_textured",
+      title="two-sided lighting with a MODULATEd texture: back faces keep their texture coordinates",
+      notes=["regression: baft once overwrote texture unit 0's coordinates with the back colours"],
+      background=(0.1, 0.1, 0.1), camera=dict(perspective=(45, 1, 30), look_at=((0.8, 2.6, 4.2), (0, 0, 0), (0, 1, 0))),
+      lighting=dict(MODEL_PLAIN, two_side=True),
+      lights=[light("directional", direction=(0.4, 0.8, 1.0), specular=(1, 1, 1)),
+              light("point", position=(0.0, 0.8, 0.0), diffuse=(0.5, 0.5, 0.5), specular=(0, 0, 0))],
+      materials={"outside": dict(ambient=(0.2, 0.2, 0.2), diffuse=(0.6, 0.8, 0.9), specular=(0.8, 0.8, 0.8),
+                                 emission=(0, 0, 0), shininess=20),
+                 "inside": dict(ambient=(0.3, 0.2, 0.2), diffuse=(0.9, 0.6, 0.4), specular=(0, 0, 0),
+                                emission=(0, 0, 0), shininess=1)},
+      textures={"checker": dict(procedural="checkerboard", mag_filter="linear", min_filter="linear_mipmap_linear")},
+      objects=[dict(name="cylinder", lighting=True, material="outside", back_material="inside",
+                    texture="checker", texture_env="modulate",
+                    blocks=[cylinder(18, 4, 1.2, -1.0, 1.0, 80, 350, texcoords=True)])])
 
 scene(name="light_local_viewer",
       title="GL_LIGHT_MODEL_LOCAL_VIEWER: a directional light's highlight moves across a flat 8x8 grid and a cube",

@@ -10,6 +10,10 @@ mod common;
 use baft::scene::RenderOptions;
 use common::{OFF_MAX, PSNR_MIN, assert_matches, render_with, repo};
 
+/// Pairs whose image must be identical, not merely close: every pixel is
+/// decided by a rule without rounding (the fill rule at ties).
+const EXACT: &[&str] = &["fill_rule"];
+
 fn oracle(name: &str) {
     let scene = format!("tests/scenes/{name}.toml");
     let text = std::fs::read_to_string(repo().join(&scene)).expect("the scene exists");
@@ -19,7 +23,13 @@ fn oracle(name: &str) {
         .map_or(0.0, |n| n.trim().parse().expect("a frame number"));
     let target = render_with(&scene, 2, RenderOptions { size: None, frame });
     let png = repo().join(format!("tests/reference/oracle/{name}.png"));
-    assert_matches(name, &png, &target, PSNR_MIN, OFF_MAX);
+    if EXACT.contains(&name) {
+        let (_, _, expected) = common::read_png(&png);
+        let c = common::compare(&expected, &target.to_rgb8());
+        assert_eq!(c.max_difference, 0, "{name} must match exactly: {c:?}");
+    } else {
+        assert_matches(name, &png, &target, PSNR_MIN, OFF_MAX);
+    }
 }
 
 macro_rules! oracle_tests {
@@ -50,6 +60,7 @@ oracle_tests!(
     cube_pose_b_frame20,
     cull_faces,
     depth_funcs,
+    fill_rule,
     inside_cube,
     light_directional_grid,
     light_flat_smooth,
@@ -58,6 +69,7 @@ oracle_tests!(
     light_separate_specular,
     light_spot,
     light_two_sided,
+    light_two_sided_textured,
     mip_linear_mipmap_nearest,
     mip_lod_bias_clamp,
     mip_nearest_mipmap_linear,

@@ -2,7 +2,7 @@
 //! independently here, in f64, from the scene's description alone:
 //!
 //! * rasterization of triangles that share edges covers each pixel once
-//!   (fixed-point edges, top-left fill rule);
+//!   (fixed-point edges, bottom-left fill rule);
 //! * texture coordinates are interpolated perspective-correctly: the texel
 //!   at a pixel is the one at the 3D point its centre sees;
 //! * clipping (near plane with vertices behind the eye, side planes, far
@@ -378,7 +378,7 @@ proptest! {
 
 /// A deterministic case for the tie rule: shared diagonals and spokes,
 /// axis-aligned and at 45°, run through pixel centres; and on the outline
-/// of an axis-aligned square the rule is top-left.
+/// of an axis-aligned square the rule is left and bottom (llvmpipe's).
 #[test]
 fn edges_through_pixel_centres_are_owned_once() {
     let p = |x: f64, y: f64| DVec2::new(x, y);
@@ -409,8 +409,8 @@ fn edges_through_pixel_centres_are_owned_once() {
 
     // The square's outline runs through pixel centres too: columns 4 to 30
     // (x = 4.5 … 30.5) and rows 17 to 43 (window y = 30.5 … 4.5; row r has
-    // its centre at y = 48 − r − ½). Its left and top edges (in the image,
-    // y down) own their centres, its right and bottom edges do not.
+    // its centre at y = 48 − r − ½). Its left and bottom edges own their
+    // centres, its right and top edges do not.
     let target = render_coverage(&Tiling {
         snap: Snap::HalfPixel,
         outline: square.to_vec(),
@@ -420,7 +420,7 @@ fn edges_through_pixel_centres_are_owned_once() {
         ],
     });
     for (col, row) in pixels() {
-        let inside = (4..30).contains(&col) && (17..43).contains(&row);
+        let inside = (4..30).contains(&col) && (18..44).contains(&row);
         assert_eq!(
             target.pixel(col, row)[0],
             u8::from(inside),

@@ -124,7 +124,10 @@ fn clip_polygon(poly: &Polygon, plane: usize, nvar: usize) -> Polygon {
         if a_in {
             out.push(*a);
         }
-        if a_in != b_in && out.len < MAX_CLIPPED {
+        if a_in != b_in {
+            // Each plane adds at most one vertex to a convex polygon, so a
+            // triangle never grows past 3 + 6.
+            debug_assert!(out.len < MAX_CLIPPED);
             // Always from the inside vertex to the outside one (watertight).
             let (inside, outside, d_in, d_out) = if a_in { (a, b, da, db) } else { (b, a, db, da) };
             out.push(lerp_vertex(inside, outside, d_in / (d_in - d_out), nvar));

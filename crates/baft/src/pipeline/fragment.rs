@@ -56,9 +56,14 @@ impl<'f> Shader<'f> {
                     (MagFilter::Nearest, MinFilter::Nearest)
                         | (MagFilter::Linear, MinFilter::Linear)
                 );
+                // GL clamps TEXTURE_ENV_COLOR to [0, 1] when it is set (§3.8.13).
+                let env = TexEnv {
+                    color: unit.env.color.clamp(Vec4::ZERO, Vec4::ONE),
+                    ..unit.env
+                };
                 Some(Unit {
                     sampler,
-                    env: unit.env,
+                    env,
                     format: unit.texture.format(),
                     coords: layout.tex[k],
                     needs_lod,
@@ -71,7 +76,11 @@ impl<'f> Shader<'f> {
             lighting: state.lighting.as_ref().zip(layout.normal_eye),
             alpha_test: state.alpha_test.as_ref().map(PreparedAlphaTest::new),
             depth: state.depth,
-            blend: state.blend,
+            // GL clamps the blend colour to [0, 1] when it is set (§4.1.8).
+            blend: state.blend.map(|b| Blend {
+                color: b.color.clamp(Vec4::ZERO, Vec4::ONE),
+                ..b
+            }),
             color_mask: state.color_mask,
             varyings: layout.interpolated,
         }

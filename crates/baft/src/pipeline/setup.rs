@@ -6,8 +6,9 @@
 //! **Coverage.** Vertex positions are snapped to 1/2^[`SUBPIXEL_BITS`] of a
 //! pixel and the edge functions are evaluated exactly in integers, so two
 //! triangles sharing an edge agree on every pixel centre. A centre exactly
-//! on an edge belongs to the triangle for which that edge is a *top* or
-//! *left* edge (in the image, y down), so exactly one of the two owns it.
+//! on an edge belongs to the triangle for which that edge is a *left* or
+//! *bottom* edge (as the picture is seen; llvmpipe's rule), so exactly one
+//! of the two owns it.
 //!
 //! **Interpolation.** The lecture's hyperbolic interpolation (eq. 3.6):
 //! `1/w` and every `varying/w` are linear in screen space, so each gets a
@@ -18,6 +19,7 @@
 
 use super::clip::Clipped;
 use super::state::{CullFace, DrawState, FrontFace};
+use super::target::MAX_TARGET_SIZE;
 use super::vertex::{COLOR, ClipVertex, Layout};
 
 /// Sub-pixel precision of vertex positions (llvmpipe's `FIXED_ORDER` is
@@ -99,13 +101,17 @@ impl<'s> Setup<'s> {
     pub fn new(state: &'s DrawState, layout: Layout, width: u32, height: u32) -> Self {
         let mut rect = [0, 0, width as i32, height as i32];
         if let Some([sx, sy, sw, sh]) = state.scissor {
-            // Scissor is in GL window coordinates (y up); rows count from the top.
-            let top = height as i32 - (sy + sh);
+            // Scissor is in GL window coordinates (y up); rows count from the
+            // top. In i64 so no box overflows; a negative size is empty.
+            let (sx, sy) = (i64::from(sx), i64::from(sy));
+            let (sw, sh) = (i64::from(sw.max(0)), i64::from(sh.max(0)));
+            let top = i64::from(height) - (sy + sh);
+            let clamp = |v: i64, hi: u32| v.clamp(0, i64::from(hi)) as i32;
             rect = [
-                rect[0].max(sx),
-                rect[1].max(top),
-                rect[2].min(sx + sw),
-                rect[3].min(top + sh),
+                rect[0].max(clamp(sx, width)),
+                rect[1].max(clamp(top, height)),
+                rect[2].min(clamp(sx + sw, width)),
+                rect[3].min(clamp(top + sh, height)),
             ];
         }
         Setup {
@@ -127,9 +133,16 @@ impl<'s> Setup<'s> {
         planes: &mut Vec<Plane>,
     ) -> Option<Triangle> {
         let vp = &self.state.viewport;
-        let (half_w, half_h) = (vp.width as f32 * 0.5, vp.height as f32 * 0.5);
+        // GL clamps the viewport's size to MAX_VIEWPORT_DIMS (§2.11.1) and the
+        // depth range to [0, 1] (§2.11.1).
+        let (w, h) = (
+            vp.width.min(MAX_TARGET_SIZE),
+            vp.height.min(MAX_TARGET_SIZE),
+        );
+        let (half_w, half_h) = (w as f32 * 0.5, h as f32 * 0.5);
         let (cx, cy) = (vp.x as f32 + half_w, vp.y as f32 + half_h);
-        let (zs, zo) = ((vp.far - vp.near) * 0.5, (vp.far + vp.near) * 0.5);
+        let (near, far) = (vp.near.clamp(0.0, 1.0), vp.far.clamp(0.0, 1.0));
+        let (zs, zo) = ((far - near) * 0.5, (far + near) * 0.5);
         let screen = v.map(|cv| {
             let inv_w = 1.0 / cv.clip.w;
             let ndc = cv.clip.truncate() * inv_w;
@@ -159,8 +172,11 @@ impl<'s> Setup<'s> {
             _ => {}
         }
         if let (Some(back), false) = (self.layout.back, front_facing) {
+            // Only the colours change sides (GL 1.5 §2.14.1): the back primary,
+            // and the back secondary where the layout has a secondary slot.
+            let n = self.layout.colors();
             for cv in &mut v {
-                cv.var.copy_within(back..back + 8, COLOR);
+                cv.var.copy_within(back..back + n, COLOR);
             }
         }
 
@@ -255,15 +271,6 @@ impl<'s> Setup<'s> {
         })
     }
 
-    /// How many leading varyings are colours (primary, and secondary if any).
-    fn flat_count(&self) -> usize {
-        if self.layout.secondary == Some(4) {
-            8
-        } else {
-            4
-        }
-    }
-
     /// Sets up every triangle of a clipped result, fanning polygons from
     /// their first vertex.
     pub fn clipped(
@@ -298,17 +305,22 @@ pub(crate) const DEPTH_RESOLUTION: f32 = 1.0 / 16_777_216.0;
 
 /// The edge function of the directed edge `a → b`, positive on its left in
 /// the image (the interior of a triangle whose fixed-point area is
-/// positive), biased by the top-left rule.
+/// positive), biased by the fill rule.
 fn edge(a: (i64, i64), b: (i64, i64)) -> Edge {
     // E(p) = (bx − ax)(py − ay) − (by − ay)(px − ax) = A·px + B·py + C.
     let step_a = a.1 - b.1;
     let step_b = b.0 - a.0;
     let c = -(step_a * a.0 + step_b * a.1);
-    // The gradient (A, B) points inside. A top edge is horizontal with the
-    // interior below it (A = 0, B > 0); a left edge has the interior to its
-    // right (A > 0). Points on other edges need E > 0, that is E − 1 ≥ 0.
-    let top_left = step_a > 0 || (step_a == 0 && step_b > 0);
-    let bias = if top_left { 0 } else { -1 };
+    // The gradient (A, B) points inside. A left edge has the interior to its
+    // right (A > 0); a bottom edge, in the picture, is horizontal with the
+    // interior above it (A = 0, B < 0, rows counting down). Centres on
+    // those edges are inside; on other edges they need E > 0, E − 1 ≥ 0.
+    // GL only asks that exactly one of two triangles sharing an edge owns
+    // it (§3.5.1); bottom-left is the rule llvmpipe applies to GL's
+    // window-system buffers (measured with tests/oracle, a quad whose edges
+    // run through pixel centres), so edge pixels match the reference.
+    let owns = step_a > 0 || (step_a == 0 && step_b < 0);
+    let bias = if owns { 0 } else { -1 };
     let s = 1i64 << SUBPIXEL_BITS;
     Edge {
         step_x: step_a * s,

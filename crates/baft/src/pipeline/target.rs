@@ -67,13 +67,29 @@ impl Target {
     }
 
     /// The colour of the pixel in column `x`, row `y` from the top.
+    ///
+    /// # Panics
+    /// If (x, y) is outside the target.
     pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
-        self.color[y as usize * self.width as usize + x as usize]
+        self.color[self.index(x, y)]
     }
 
     /// The depth of the pixel in column `x`, row `y` from the top.
+    ///
+    /// # Panics
+    /// If (x, y) is outside the target.
     pub fn depth_at(&self, x: u32, y: u32) -> f32 {
-        self.depth[y as usize * self.width as usize + x as usize]
+        self.depth[self.index(x, y)]
+    }
+
+    fn index(&self, x: u32, y: u32) -> usize {
+        assert!(
+            x < self.width && y < self.height,
+            "pixel ({x}, {y}) is outside the {}x{} target",
+            self.width,
+            self.height
+        );
+        y as usize * self.width as usize + x as usize
     }
 
     /// All pixels, top row first.

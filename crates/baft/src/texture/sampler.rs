@@ -194,10 +194,14 @@ impl<'t> Sampler<'t> {
                 levels.push(Level::new(image));
             }
         }
+        // §3.8.9: "If the magnification filter is given by LINEAR and the
+        // minification filter is given by NEAREST_MIPMAP_NEAREST or
+        // NEAREST_MIPMAP_LINEAR, then c = 0.5", so that a minified texture
+        // does not look sharper than a magnified one.
         let c = if params.mag_filter == MagFilter::Linear
             && matches!(
                 params.min_filter,
-                MinFilter::NearestMipmapNearest | MinFilter::LinearMipmapNearest
+                MinFilter::NearestMipmapNearest | MinFilter::NearestMipmapLinear
             ) {
             0.5
         } else {
@@ -211,8 +215,18 @@ impl<'t> Sampler<'t> {
             min: params.min_filter,
             border: Vec4::from_array(params.border_color).clamp(Vec4::ZERO, Vec4::ONE),
             bias: (params.lod_bias + unit_bias).clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS),
-            min_lod: params.min_lod,
-            max_lod: params.max_lod,
+            // GL leaves MIN_LOD > MAX_LOD undefined; a NaN or crossed pair
+            // must not reach `f32::clamp`, which would panic.
+            min_lod: if params.min_lod.is_nan() {
+                -1000.0
+            } else {
+                params.min_lod
+            },
+            max_lod: if params.max_lod.is_nan() {
+                1000.0
+            } else {
+                params.max_lod.max(params.min_lod)
+            },
             c,
         })
     }
@@ -539,8 +553,11 @@ mod tests {
             let smp = Sampler::new(&tex, &p, 0.0).unwrap();
             (smp.sample(0.3, 0.3, lambda).x * 25.5).round() as i32
         };
-        // c = ½ for LINEAR mag with *_MIPMAP_NEAREST: λ = 0.4 still magnifies.
-        assert_eq!(level_read(MinFilter::LinearMipmapNearest, 0.4), 0);
+        // c = ½ for LINEAR mag with NEAREST_MIPMAP_*: λ = 0.4 still magnifies
+        // (reading level 0 with LINEAR); with LINEAR_MIPMAP_NEAREST c = 0 and
+        // λ = 0.4 minifies, which also reads level 0 (d = 0 for λ ≤ ½).
+        assert_eq!(level_read(MinFilter::NearestMipmapNearest, 0.4), 0);
+        assert_eq!(level_read(MinFilter::NearestMipmapNearest, 0.6), 1);
         assert_eq!(level_read(MinFilter::LinearMipmapNearest, 0.6), 1);
         assert_eq!(level_read(MinFilter::LinearMipmapNearest, 1.49), 1);
         assert_eq!(level_read(MinFilter::LinearMipmapNearest, 1.51), 2);
@@ -553,6 +570,42 @@ mod tests {
         );
         let smp = Sampler::new(&tex, &p, 0.0).unwrap();
         assert!((smp.sample(0.3, 0.3, 1.25).x * 255.0 - 12.5).abs() < 1e-3);
+    }
+
+    #[test]
+    fn the_switch_over_point_follows_section_3_8_9() {
+        // A 2-texel ramp: magnified LINEAR blends, minified NEAREST does not.
+        let texels = vec![[0, 0, 0, 255], [200, 0, 0, 255]];
+        let tex =
+            Texture::new(Format::Rgb, TexImage::new(2, 1, texels).unwrap()).with_box_mipmaps();
+        let at = |min, lambda| {
+            let p = params(Wrap::ClampToEdge, MagFilter::Linear, min);
+            let smp = Sampler::new(&tex, &p, 0.0).unwrap();
+            (smp.sample(0.5, 0.5, lambda).x * 255.0).round()
+        };
+        // λ = 0.3 ≤ c = ½: magnification, LINEAR at s = ½ gives the mean.
+        assert_eq!(at(MinFilter::NearestMipmapLinear, 0.3), 100.0);
+        assert_eq!(at(MinFilter::NearestMipmapNearest, 0.3), 100.0);
+        // With c = 0 the same λ minifies: NEAREST on level 0 (texel 1).
+        assert_eq!(at(MinFilter::Nearest, 0.3), 200.0);
+    }
+
+    #[test]
+    fn crossed_or_nan_lod_limits_do_not_panic() {
+        let tex = coords_texture(8, 8).with_box_mipmaps();
+        for (min_lod, max_lod) in [(2.0, 1.0), (f32::NAN, 1.0), (0.0, f32::NAN)] {
+            let p = SamplerParams {
+                min_lod,
+                max_lod,
+                ..params(
+                    Wrap::Repeat,
+                    MagFilter::Linear,
+                    MinFilter::LinearMipmapLinear,
+                )
+            };
+            let smp = Sampler::new(&tex, &p, 0.0).unwrap();
+            assert!(smp.lod(0.5, 0.0, 0.0, 0.5).is_finite());
+        }
     }
 
     #[test]
