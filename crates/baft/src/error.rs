@@ -44,6 +44,14 @@ pub enum Error {
     /// An image file could not be decoded or encoded.
     #[error("{}: {message}", path.display())]
     Image { path: PathBuf, message: String },
+    /// A model file (OBJ, MTL, glTF) is malformed; `at` is a line (`line 12`)
+    /// or a JSON path (`meshes[0].primitives[1]`) when known.
+    #[error("{}{}: {message}", path.display(), at.as_ref().map(|a| format!(", {a}")).unwrap_or_default())]
+    Mesh {
+        path: PathBuf,
+        at: Option<String>,
+        message: String,
+    },
     /// A scene file is malformed or refers to something that does not exist.
     #[error("{location}: {message}")]
     Scene { location: Location, message: String },

@@ -194,6 +194,101 @@ pub struct Object {
     pub color_mask: Option<[bool; 4]>,
     pub cube: Option<Cube>,
     pub blocks: Option<Vec<Block>>,
+    pub mesh: Option<MeshFile>,
+    pub cylinder: Option<Cylinder>,
+    pub revolution: Option<Revolution>,
+    pub sphere: Option<Sphere>,
+    pub octant_sphere: Option<OctantSphere>,
+    pub torus: Option<Torus>,
+    pub cone: Option<Cone>,
+    /// Textures (and, on a cube, texture coordinates) per face group.
+    #[serde(default)]
+    pub faces: BTreeMap<String, CubeFace>,
+    pub mapping: Option<Mapping>,
+    /// `"flat"`, `"smooth"` or `"file"`.
+    pub normals: Option<String>,
+    /// Degrees: smooth normals do not average across sharper edges.
+    pub crease: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum MeshFile {
+    Path(String),
+    Table(MeshTable),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MeshTable {
+    pub file: String,
+    /// Use the file's materials and textures (default true).
+    pub materials: Option<bool>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Cylinder {
+    pub radius: Option<f64>,
+    pub theta: Option<[f64; 2]>,
+    pub z: Option<[f64; 2]>,
+    pub slices: Option<u32>,
+    pub capped: Option<bool>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Revolution {
+    pub profile: Vec<[f64; 2]>,
+    pub theta: Option<[f64; 2]>,
+    pub slices: Option<u32>,
+    /// `"height"` or `"arc_length"`.
+    pub t: Option<String>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sphere {
+    pub radius: Option<f64>,
+    pub theta: Option<[f64; 2]>,
+    pub phi: Option<[f64; 2]>,
+    pub slices: Option<u32>,
+    pub stacks: Option<u32>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OctantSphere {
+    pub radius: Option<f64>,
+    pub subdivisions: Option<u32>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Torus {
+    pub major: Option<f64>,
+    pub minor: Option<f64>,
+    pub slices: Option<u32>,
+    pub stacks: Option<u32>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Cone {
+    pub radius: Option<f64>,
+    pub height: Option<f64>,
+    pub slices: Option<u32>,
+    pub capped: Option<bool>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Mapping {
+    #[serde(rename = "type")]
+    pub kind: String,
+    pub method: Option<String>,
+    pub axis: Option<String>,
+    pub center: Option<[f64; 3]>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -214,7 +309,8 @@ pub struct AlphaTest {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Cube {
-    pub half: Option<f64>,
+    /// A number, or `[x, y, z]` for a box.
+    pub half: Option<Scale>,
     #[serde(default)]
     pub faces: BTreeMap<String, CubeFace>,
 }

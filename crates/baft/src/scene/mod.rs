@@ -117,6 +117,17 @@ pub fn compose(ops: &[Op], frame: f64) -> Result<Mat4> {
         .try_fold(Mat4::IDENTITY, |m, op| Ok(m * op.matrix(frame)?))
 }
 
+/// `m`, unless an animation rate or a huge value made it non-finite.
+fn finite(m: Mat4, what: &str) -> Result<Mat4> {
+    if m.is_finite() {
+        Ok(m)
+    } else {
+        Err(Error::Parameter(format!(
+            "{what} is not finite at this frame: a value or rate is too large"
+        )))
+    }
+}
+
 /// Which coordinates a light's position is given in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LightSpace {
@@ -162,6 +173,8 @@ pub struct SceneTexture {
 pub struct ObjectDraw {
     pub primitive: Primitive,
     pub texture: Option<SceneTexture>,
+    /// A material of its own (from a model file), instead of the object's.
+    pub material: Option<Material>,
     pub vertices: Vec<Vertex>,
 }
 
@@ -216,7 +229,7 @@ impl Scene {
             Projection::Frustum([l, r, b, t, n, fa]) => transform::frustum(l, r, b, t, n, fa)?,
             Projection::Ortho([l, r, b, t, n, fa]) => transform::ortho(l, r, b, t, n, fa)?,
         };
-        let view = compose(&self.camera.view, f)?;
+        let view = finite(compose(&self.camera.view, f)?, "the camera's view")?;
         let lights: Vec<Light> = self
             .lights
             .iter()
@@ -232,15 +245,19 @@ impl Scene {
         for object in &self.objects {
             let mut state = object.state.clone();
             state.projection = projection;
-            state.modelview = view * compose(&object.transform, f)?;
+            let what = || match &object.name {
+                Some(name) => format!("object `{name}`'s transform"),
+                None => "an object's transform".to_string(),
+            };
+            state.modelview = finite(view * compose(&object.transform, f)?, &what())?;
             state.viewport = Viewport::full(width, height);
-            state.lighting = object.lit.then(|| Lighting {
-                lights: lights.clone(),
-                model: self.light_model,
-                front: object.front,
-                back: object.back,
-            });
             for draw in &object.draws {
+                state.lighting = object.lit.then(|| Lighting {
+                    lights: lights.clone(),
+                    model: self.light_model,
+                    front: draw.material.unwrap_or(object.front),
+                    back: draw.material.unwrap_or(object.back),
+                });
                 state.textures.clear();
                 if let Some(t) = &draw.texture {
                     let mut unit = TextureUnit::new(t.texture.clone(), t.sampler);

@@ -8,11 +8,12 @@
 //! a luminance texture) or that would silently disable texturing (a mipmap
 //! filter on a texture without mipmaps) is refused.
 
+use std::cell::RefCell;
 use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use glam::{DVec3, Mat4, Vec4};
+use glam::{DVec3, Mat4, Vec3, Vec4};
 
 use super::format as f;
 use super::source::{KeyPath, Source};
@@ -21,7 +22,8 @@ use super::{
 };
 use crate::error::{Error, Result};
 use crate::light::{Light, LightModel, Material};
-use crate::mesh::shapes::CubeFace;
+use crate::mesh::shapes::{self, ShapeError};
+use crate::mesh::{self, ImageSource, Mesh, MeshMaterial, Normals};
 use crate::pipeline::{
     AlphaTest, Blend, BlendFactor, CompareFunc, CullFace, DepthState, DrawState, FrontFace,
     PolygonOffset, Primitive, ShadeModel, TexEnv, TexEnvMode, Vertex, check_size,
@@ -38,7 +40,8 @@ pub(super) fn resolve(text: &str, path: &Path) -> Result<Scene> {
     Resolver {
         src,
         dir,
-        images: HashMap::new(),
+        images: RefCell::new(HashMap::new()),
+        model_textures: RefCell::new(HashMap::new()),
         textures: BTreeMap::new(),
         materials: BTreeMap::new(),
     }
@@ -86,7 +89,9 @@ struct Resolver<'a> {
     src: Source<'a>,
     dir: PathBuf,
     /// Decoded images by path, so a file used twice is read once.
-    images: HashMap<PathBuf, (TexImage, Format)>,
+    images: RefCell<HashMap<PathBuf, (TexImage, Format)>>,
+    /// Textures that came with model files, by image path or name.
+    model_textures: RefCell<HashMap<String, SceneTexture>>,
     textures: BTreeMap<String, SceneTexture>,
     materials: BTreeMap<String, Material>,
 }
@@ -172,9 +177,10 @@ impl Resolver<'_> {
         }
     }
 
+    /// Three numbers, each finite and within f32's range (the pipeline's).
     fn vec3(&self, at: &KeyPath, v: [f64; 3]) -> Result<DVec3> {
         for (i, x) in v.iter().enumerate() {
-            self.finite(&at.index(i), *x)?;
+            self.f32(&at.index(i), *x)?;
         }
         Ok(DVec3::from_array(v))
     }
@@ -209,7 +215,25 @@ impl Resolver<'_> {
         Ok(Vec4::from_array(out))
     }
 
-    /// An RGB or RGBA colour (alpha 1 if not given).
+    /// An RGB or RGBA colour with every component in [0, 1], as GL clamps
+    /// the current colour, clear colour, border and environment colours.
+    fn unit_color(&self, at: &KeyPath, v: &[f64]) -> Result<Vec4> {
+        let c = self.color(at, v)?;
+        if let Some(i) = c.to_array().iter().position(|x| !(0.0..=1.0).contains(x)) {
+            return Err(self.err(
+                &at.index(i),
+                format!("a colour component must be in [0, 1], not {}", v[i]),
+            ));
+        }
+        Ok(c)
+    }
+
+    fn opt_unit_color(&self, at: &KeyPath, v: Option<&Vec<f64>>, default: Vec4) -> Result<Vec4> {
+        v.map_or(Ok(default), |v| self.unit_color(at, v))
+    }
+
+    /// An RGB or RGBA colour (alpha 1 if not given), any finite values (light
+    /// and material colours may exceed 1).
     fn color(&self, at: &KeyPath, v: &[f64]) -> Result<Vec4> {
         if v.len() != 3 && v.len() != 4 {
             return Err(self.err(
@@ -256,7 +280,7 @@ impl Resolver<'_> {
                 (w, h)
             }
         };
-        let background = self.opt_color(
+        let background = self.opt_unit_color(
             &at.key("background"),
             o.and_then(|o| o.background.as_ref()),
             Vec4::new(0.0, 0.0, 0.0, 1.0),
@@ -519,6 +543,12 @@ impl Resolver<'_> {
                 &at.key("spot_direction"),
                 l.spot_direction.unwrap_or([0.0, 0.0, -1.0]),
             )?;
+            if d == DVec3::ZERO {
+                return Err(self.err(
+                    &at.key("spot_direction"),
+                    "the spot direction cannot be [0, 0, 0]",
+                ));
+            }
             light.spot_direction = d.as_vec3();
             if let Some(e) = l.spot_exponent {
                 let e = self.f32(&at.key("spot_exponent"), e)?;
@@ -575,9 +605,9 @@ impl Resolver<'_> {
 
     // ---- textures ----------------------------------------------------------
 
-    fn load(&mut self, at: &KeyPath, file: &str) -> Result<(TexImage, Format)> {
+    fn load(&self, at: &KeyPath, file: &str) -> Result<(TexImage, Format)> {
         let path = self.dir.join(file);
-        if let Some(hit) = self.images.get(&path) {
+        if let Some(hit) = self.images.borrow().get(&path) {
             return Ok(hit.clone());
         }
         let loaded = load_image(&path, RowOrder::BottomUp).map_err(|e| {
@@ -594,11 +624,11 @@ impl Resolver<'_> {
                 format!("cannot load image {}: {reason}", path.display()),
             )
         })?;
-        self.images.insert(path, loaded.clone());
+        self.images.borrow_mut().insert(path, loaded.clone());
         Ok(loaded)
     }
 
-    fn texture(&mut self, name: &str, t: &f::Texture, at: &KeyPath) -> Result<SceneTexture> {
+    fn texture(&self, name: &str, t: &f::Texture, at: &KeyPath) -> Result<SceneTexture> {
         let (level0, natural) = match (&t.file, &t.procedural) {
             (Some(_), Some(_)) => {
                 return Err(self.err(at, "a texture has either `file` or `procedural`, not both"));
@@ -864,8 +894,14 @@ impl Resolver<'_> {
                     BlendFactor::NAMES,
                     "blend factor",
                 )?,
-                color: self.opt_color(&k.key("color"), b.color.as_ref(), Vec4::ZERO)?,
+                color: self.opt_unit_color(&k.key("color"), b.color.as_ref(), Vec4::ZERO)?,
             });
+            if b.dst == "src_alpha_saturate" {
+                return Err(self.err(
+                    &k.key("dst"),
+                    "src_alpha_saturate is a source factor only (GL 1.5 table 4.2)",
+                ));
+            }
         }
         if let Some(a) = &o.alpha_test {
             let k = at.key("alpha_test");
@@ -893,7 +929,7 @@ impl Resolver<'_> {
                 "texture environment",
             )?;
         }
-        env.color = self.opt_color(&at.key("env_color"), o.env_color.as_ref(), Vec4::ZERO)?;
+        env.color = self.opt_unit_color(&at.key("env_color"), o.env_color.as_ref(), Vec4::ZERO)?;
         let material = |key: &str, v: &Option<String>| -> Result<Material> {
             match v {
                 None => Ok(Material::default()),
@@ -916,25 +952,12 @@ impl Resolver<'_> {
             Some(ops) => self.ops(ops, &at.key("transform"))?,
             None => Vec::new(),
         };
-        let color = self.opt_color(&at.key("color"), o.color.as_ref(), Vec4::ONE)?;
+        let color = self.opt_unit_color(&at.key("color"), o.color.as_ref(), Vec4::ONE)?;
         let texture = match &o.texture {
             Some(n) => Some(self.texture_ref(&at.key("texture"), n)?),
             None => None,
         };
-        let draws = match (&o.cube, &o.blocks) {
-            (Some(_), Some(_)) => {
-                return Err(self.err(at, "an object has either a `cube` or `blocks`, not both"));
-            }
-            (None, None) => {
-                return Err(self.err(at, "an object needs a `cube` or `blocks` to draw"));
-            }
-            (Some(c), None) => self.cube(c, texture.as_ref(), color, &at.key("cube"))?,
-            (None, Some(blocks)) => blocks
-                .iter()
-                .enumerate()
-                .map(|(i, b)| self.block(b, texture.as_ref(), color, &at.key("blocks").index(i)))
-                .collect::<Result<Vec<_>>>()?,
-        };
+        let draws = self.draws(o, texture.as_ref(), color, at)?;
         for d in &draws {
             if let (Some(t), TexEnvMode::Decal) = (&d.texture, env.mode)
                 && !matches!(t.texture.format(), Format::Rgb | Format::Rgba)
@@ -962,72 +985,419 @@ impl Resolver<'_> {
         })
     }
 
-    fn cube(
+    /// The draws of an object: its blocks, or the groups of its mesh.
+    fn draws(
         &self,
-        c: &f::Cube,
+        o: &f::Object,
         texture: Option<&SceneTexture>,
         color: Vec4,
         at: &KeyPath,
     ) -> Result<Vec<ObjectDraw>> {
-        let half = match c.half {
-            None => 1.0,
-            Some(h) => {
-                let h = self.f32(&at.key("half"), h)?;
-                if h <= 0.0 {
-                    return Err(self.err(&at.key("half"), "half must be positive"));
-                }
-                h
-            }
-        };
-        for name in c.faces.keys() {
-            if CubeFace::parse(name).is_none() {
+        let kinds = [
+            ("cube", o.cube.is_some()),
+            ("blocks", o.blocks.is_some()),
+            ("mesh", o.mesh.is_some()),
+            ("cylinder", o.cylinder.is_some()),
+            ("revolution", o.revolution.is_some()),
+            ("sphere", o.sphere.is_some()),
+            ("octant_sphere", o.octant_sphere.is_some()),
+            ("torus", o.torus.is_some()),
+            ("cone", o.cone.is_some()),
+        ];
+        let given: Vec<&str> = kinds.iter().filter(|k| k.1).map(|k| k.0).collect();
+        let names: Vec<&str> = kinds.iter().map(|k| k.0).collect();
+        match given.len() {
+            0 => {
                 return Err(self.err(
-                    &at.key("faces").key(name),
+                    at,
+                    format!("an object needs one of {} to draw", names.join(", ")),
+                ));
+            }
+            1 => {}
+            _ => {
+                return Err(self.err(
+                    at,
                     format!(
-                        "unknown cube face `{name}`; expected one of {}",
-                        CubeFace::NAMES.join(", ")
+                        "an object draws one thing, but this one has {}",
+                        given.join(" and ")
                     ),
                 ));
             }
         }
-        CubeFace::ALL
-            .iter()
-            .zip(CubeFace::NAMES)
-            .map(|(&face, name)| {
-                let spec = c.faces.get(*name);
-                let fat = at.key("faces").key(name);
-                let texture = match spec.and_then(|s| s.texture.as_ref()) {
-                    Some(n) => Some(self.texture_ref(&fat.key("texture"), n)?),
-                    None => texture.cloned(),
-                };
-                let mut texcoords = face.texcoords();
-                if let Some(tc) = spec.and_then(|s| s.texcoords) {
-                    for (k, st) in tc.iter().enumerate() {
-                        let tat = fat.key("texcoords").index(k);
-                        texcoords[k] = glam::Vec2::new(
-                            self.f32(&tat.index(0), st[0])?,
-                            self.f32(&tat.index(1), st[1])?,
-                        );
-                    }
+        if let Some(blocks) = &o.blocks {
+            for (key, set) in [
+                ("mapping", o.mapping.is_some()),
+                ("normals", o.normals.is_some()),
+                ("crease", o.crease.is_some()),
+                ("faces", !o.faces.is_empty()),
+            ] {
+                if set {
+                    return Err(self.err(
+                        &at.key(key),
+                        format!("`{key}` applies to meshes and shapes, not to blocks"),
+                    ));
                 }
-                let vertices = face
-                    .corners(half)
-                    .iter()
-                    .zip(texcoords)
-                    .map(|(p, st)| {
-                        Vertex::new(p.x, p.y, p.z)
-                            .tex(st.x, st.y)
-                            .normal(face.normal())
-                            .color(color)
-                    })
+            }
+            return blocks
+                .iter()
+                .enumerate()
+                .map(|(i, b)| self.block(b, texture, color, &at.key("blocks").index(i)))
+                .collect();
+        }
+        let (mut mesh, file_materials) = self.geometry(o, at)?;
+        self.normals(o, &mut mesh, at)?;
+        if let Some(m) = &o.mapping {
+            let mapping = self.mapping(m, &at.key("mapping"))?;
+            mesh::mapping::apply(&mut mesh, &mapping);
+        }
+        // Face textures: the cube's own `faces` table, or the object's.
+        let mut faces: BTreeMap<&str, (&f::CubeFace, KeyPath)> = BTreeMap::new();
+        if let Some(c) = &o.cube {
+            for (name, face) in &c.faces {
+                faces.insert(name, (face, at.key("cube").key("faces").key(name)));
+            }
+        }
+        for (name, face) in &o.faces {
+            if faces
+                .insert(name, (face, at.key("faces").key(name)))
+                .is_some()
+            {
+                return Err(self.err(
+                    &at.key("faces").key(name),
+                    format!("face `{name}` is given twice, in `cube.faces` and `faces`"),
+                ));
+            }
+        }
+        let groups: Vec<&str> = mesh.groups.iter().map(|g| g.name.as_str()).collect();
+        for (name, (_, key)) in &faces {
+            if !groups.contains(name) {
+                let what = if o.cube.is_some() {
+                    "cube face"
+                } else {
+                    "face group"
+                };
+                return Err(self.err(
+                    key,
+                    format!(
+                        "unknown {what} `{name}`; this object's are {}",
+                        groups.join(", ")
+                    ),
+                ));
+            }
+        }
+        let own_material = o.material.is_some();
+        let mut draws = Vec::with_capacity(mesh.groups.len());
+        for (g, group) in mesh.groups.iter().enumerate() {
+            let face = faces.get(group.name.as_str());
+            let file_material = group.material.as_ref().filter(|_| file_materials);
+            let texture = match face.and_then(|(f, key)| f.texture.as_ref().map(|t| (t, key))) {
+                Some((name, key)) => Some(self.texture_ref(&key.key("texture"), name)?),
+                None => match (texture, file_material.and_then(|m| m.texture.as_ref())) {
+                    (Some(t), _) => Some(t.clone()),
+                    (None, Some(source)) => {
+                        let sampler = file_material.and_then(|m| m.sampler);
+                        Some(self.model_texture(source, sampler, at)?)
+                    }
+                    (None, None) => None,
+                },
+            };
+            let mut vertices = mesh.vertices(g as u32);
+            if let Some((f, key)) = face
+                && let Some(tc) = f.texcoords
+            {
+                if vertices.len() != 6 {
+                    return Err(self.err(
+                        &key.key("texcoords"),
+                        "texcoords can be given for the faces of a cube only",
+                    ));
+                }
+                // The quad's corners 0, 1, 2, 3 are fanned as (0, 1, 2), (0, 2, 3).
+                for (slot, corner) in [0, 1, 2, 0, 2, 3].into_iter().enumerate() {
+                    let tat = key.key("texcoords").index(corner);
+                    let st = tc[corner];
+                    vertices[slot].texcoords[0] = Vec4::new(
+                        self.f32(&tat.index(0), st[0])?,
+                        self.f32(&tat.index(1), st[1])?,
+                        0.0,
+                        1.0,
+                    );
+                }
+            }
+            for v in &mut vertices {
+                v.color = color;
+            }
+            if vertices.is_empty() {
+                continue;
+            }
+            draws.push(ObjectDraw {
+                primitive: Primitive::Triangles,
+                texture,
+                material: file_material.filter(|_| !own_material).map(material_of),
+                vertices,
+            });
+        }
+        Ok(draws)
+    }
+
+    /// The object's mesh, and whether its file's materials are to be used.
+    fn geometry(&self, o: &f::Object, at: &KeyPath) -> Result<(Mesh, bool)> {
+        let shape = |key: &str, r: std::result::Result<Mesh, ShapeError>| {
+            r.map_err(|e| self.err(&at.key(key), e.to_string()))
+        };
+        let degrees = |key: &str, v: Option<[f64; 2]>, default: [f64; 2]| -> Result<[f64; 2]> {
+            let v = v.unwrap_or(default);
+            for (i, x) in v.iter().enumerate() {
+                self.finite(&at.key(key).index(i), *x)?;
+            }
+            Ok(v.map(f64::to_radians))
+        };
+        if let Some(c) = &o.cube {
+            let half = match &c.half {
+                None => Vec3::ONE,
+                Some(f::Scale::Uniform(h)) => {
+                    Vec3::splat(self.f32(&at.key("cube").key("half"), *h)?)
+                }
+                Some(f::Scale::PerAxis(v)) => self.vec3(&at.key("cube").key("half"), *v)?.as_vec3(),
+            };
+            if half.min_element() <= 0.0 {
+                return Err(self.err(&at.key("cube").key("half"), "half must be positive"));
+            }
+            return Ok((shapes::box_mesh(half), false));
+        }
+        if let Some(m) = &o.mesh {
+            let (file, materials) = match m {
+                f::MeshFile::Path(p) => (p, true),
+                f::MeshFile::Table(t) => (&t.file, t.materials.unwrap_or(true)),
+            };
+            let key = match m {
+                f::MeshFile::Path(_) => at.key("mesh"),
+                f::MeshFile::Table(_) => at.key("mesh").key("file"),
+            };
+            let path = self.dir.join(file);
+            let ext = path
+                .extension()
+                .and_then(|e| e.to_str())
+                .map(str::to_ascii_lowercase);
+            let loaded = match ext.as_deref() {
+                Some("obj") => mesh::obj::load(&path),
+                Some("gltf" | "glb") => mesh::gltf::load(&path),
+                _ => {
+                    return Err(self.err(
+                        &key,
+                        format!(
+                            "cannot read {}: meshes are .obj, .gltf or .glb files",
+                            path.display()
+                        ),
+                    ));
+                }
+            };
+            let mesh = loaded.map_err(|e| {
+                let reason = match &e {
+                    Error::Io { source, .. } if source.kind() == std::io::ErrorKind::NotFound => {
+                        format!("cannot load mesh {}: no such file", path.display())
+                    }
+                    other => format!("cannot load mesh: {other}"),
+                };
+                self.err(&key, reason)
+            })?;
+            return Ok((mesh, materials));
+        }
+        if let Some(c) = &o.cylinder {
+            let d = shapes::Cylinder::default();
+            let params = shapes::Cylinder {
+                radius: c.radius.unwrap_or(d.radius),
+                theta: degrees("theta", c.theta, [0.0, 360.0])?,
+                z: c.z.unwrap_or(d.z),
+                slices: c.slices.unwrap_or(d.slices),
+                capped: c.capped.unwrap_or(false),
+            };
+            return Ok((shape("cylinder", shapes::cylinder(&params))?, false));
+        }
+        if let Some(r) = &o.revolution {
+            let t = match r.t.as_deref() {
+                None | Some("height") => shapes::ProfileT::Height,
+                Some("arc_length") => shapes::ProfileT::ArcLength,
+                Some(other) => {
+                    return Err(self.err(
+                        &at.key("revolution").key("t"),
+                        format!("unknown t `{other}`; expected height or arc_length"),
+                    ));
+                }
+            };
+            for (i, p) in r.profile.iter().enumerate() {
+                for (k, v) in p.iter().enumerate() {
+                    self.finite(&at.key("revolution").key("profile").index(i).index(k), *v)?;
+                }
+            }
+            let params = shapes::Revolution {
+                profile: r.profile.clone(),
+                theta: degrees("theta", r.theta, [0.0, 360.0])?,
+                slices: r.slices.unwrap_or(36),
+                t,
+            };
+            return Ok((shape("revolution", shapes::revolution(&params))?, false));
+        }
+        if let Some(sp) = &o.sphere {
+            let d = shapes::Sphere::default();
+            let params = shapes::Sphere {
+                radius: sp.radius.unwrap_or(d.radius),
+                theta: degrees("theta", sp.theta, [0.0, 360.0])?,
+                phi: degrees("phi", sp.phi, [-90.0, 90.0])?,
+                slices: sp.slices.unwrap_or(d.slices),
+                stacks: sp.stacks.unwrap_or(d.stacks),
+            };
+            return Ok((shape("sphere", shapes::sphere(&params))?, false));
+        }
+        if let Some(oc) = &o.octant_sphere {
+            let mesh =
+                shapes::octant_sphere(oc.radius.unwrap_or(1.0), oc.subdivisions.unwrap_or(12));
+            return Ok((shape("octant_sphere", mesh)?, false));
+        }
+        if let Some(t) = &o.torus {
+            let mesh = shapes::torus(
+                t.major.unwrap_or(1.0),
+                t.minor.unwrap_or(0.35),
+                t.slices.unwrap_or(48),
+                t.stacks.unwrap_or(24),
+            );
+            return Ok((shape("torus", mesh)?, false));
+        }
+        let c = o.cone.as_ref().expect("one geometry is given");
+        let mesh = shapes::cone(
+            c.radius.unwrap_or(1.0),
+            c.height.unwrap_or(2.0),
+            c.slices.unwrap_or(36),
+            c.capped.unwrap_or(false),
+        );
+        Ok((shape("cone", mesh)?, false))
+    }
+
+    /// Computes the normals the object asks for, or that its mesh lacks.
+    fn normals(&self, o: &f::Object, mesh: &mut Mesh, at: &KeyPath) -> Result<()> {
+        let crease = match o.crease {
+            None => 60.0,
+            Some(c) => {
+                let c = self.f32(&at.key("crease"), c)?;
+                if !(0.0..=180.0).contains(&c) {
+                    return Err(self.err(&at.key("crease"), "crease must be in [0, 180] degrees"));
+                }
+                c
+            }
+        };
+        match o.normals.as_deref() {
+            None if mesh.has_normals() => {}
+            None | Some("smooth") => mesh.compute_normals(Normals::Smooth { crease }),
+            Some("flat") => mesh.compute_normals(Normals::Flat),
+            Some("file") => {
+                if !mesh.has_normals() {
+                    return Err(self.err(
+                        &at.key("normals"),
+                        "normals = \"file\", but the mesh has no normals for every corner",
+                    ));
+                }
+            }
+            Some(other) => {
+                return Err(self.err(
+                    &at.key("normals"),
+                    format!("unknown normals `{other}`; expected file, flat or smooth"),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn mapping(&self, m: &f::Mapping, at: &KeyPath) -> Result<mesh::mapping::Mapping> {
+        use mesh::mapping::{Axis, Method, Surface};
+        let surface = self.named(
+            &at.key("type"),
+            &m.kind,
+            Surface::parse,
+            Surface::NAMES,
+            "mapping",
+        )?;
+        let mut mapping = mesh::mapping::Mapping::new(surface);
+        if let Some(name) = &m.method {
+            if !matches!(surface, Surface::Cylindrical | Surface::Spherical) {
+                return Err(self.err(
+                    &at.key("method"),
+                    "`method` applies to cylindrical and spherical mappings",
+                ));
+            }
+            mapping.method = self.named(
+                &at.key("method"),
+                name,
+                Method::parse,
+                Method::NAMES,
+                "mapping method",
+            )?;
+        }
+        if let Some(name) = &m.axis {
+            mapping.axis = self.named(&at.key("axis"), name, Axis::parse, Axis::NAMES, "axis")?;
+        }
+        if let Some(c) = m.center {
+            mapping.center = Some(self.vec3(&at.key("center"), c)?.as_vec3());
+        }
+        Ok(mapping)
+    }
+
+    /// A texture that came with a model file, loaded once.
+    fn model_texture(
+        &self,
+        source: &ImageSource,
+        sampler: Option<SamplerParams>,
+        at: &KeyPath,
+    ) -> Result<SceneTexture> {
+        let (name, image, format) = match source {
+            ImageSource::File(path) => {
+                let key = path.display().to_string();
+                if let Some(t) = self.model_textures.borrow().get(&key) {
+                    return Ok(t.clone());
+                }
+                let (image, format) = load_image(path, RowOrder::BottomUp).map_err(|e| {
+                    self.err(
+                        &at.key("mesh"),
+                        format!("cannot load the model's texture: {e}"),
+                    )
+                })?;
+                (key, image, format)
+            }
+            ImageSource::Decoded {
+                name,
+                width,
+                height,
+                rgba,
+                format,
+            } => {
+                if let Some(t) = self.model_textures.borrow().get(name) {
+                    return Ok(t.clone());
+                }
+                let texels = rgba
+                    .chunks_exact(4)
+                    .map(|p| [p[0], p[1], p[2], p[3]])
                     .collect();
-                Ok(ObjectDraw {
-                    primitive: Primitive::Quads,
-                    texture,
-                    vertices,
-                })
-            })
-            .collect()
+                let image = TexImage::new(*width, *height, texels)
+                    .map_err(|e| {
+                        self.err(&at.key("mesh"), format!("the model's texture {name}: {e}"))
+                    })?
+                    .flipped();
+                (name.clone(), image, *format)
+            }
+        };
+        let sampler = sampler.unwrap_or(SamplerParams {
+            min_filter: MinFilter::LinearMipmapLinear,
+            ..SamplerParams::default()
+        });
+        let mut texture = Texture::new(format, image);
+        if sampler.min_filter.uses_mipmaps() {
+            texture = texture.with_box_mipmaps();
+        }
+        let t = SceneTexture {
+            name: name.clone(),
+            texture: Arc::new(texture),
+            sampler,
+        };
+        self.model_textures.borrow_mut().insert(name, t.clone());
+        Ok(t)
     }
 
     /// Sets the current colour, normal and texture coordinate that are given
@@ -1041,7 +1411,7 @@ impl Resolver<'_> {
         texcoord: Option<&[f64]>,
     ) -> Result<()> {
         if let Some(c) = color {
-            current.color = self.color(&at.key("color"), c)?;
+            current.color = self.unit_color(&at.key("color"), c)?;
         }
         if let Some(n) = normal {
             current.normal = self.vec3(&at.key("normal"), n)?.as_vec3();
@@ -1114,7 +1484,21 @@ impl Resolver<'_> {
         Ok(ObjectDraw {
             primitive,
             texture,
+            material: None,
             vertices,
         })
+    }
+}
+
+/// A model file's material in fixed-function terms; what it does not give
+/// is GL's default (an ambient colour defaults to the diffuse one).
+fn material_of(m: &MeshMaterial) -> Material {
+    let d = Material::default();
+    Material {
+        ambient: m.ambient.or(m.diffuse).unwrap_or(d.ambient),
+        diffuse: m.diffuse.unwrap_or(d.diffuse),
+        specular: m.specular.unwrap_or(d.specular),
+        emission: m.emission.unwrap_or(d.emission),
+        shininess: m.shininess.unwrap_or(d.shininess),
     }
 }
