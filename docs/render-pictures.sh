@@ -17,6 +17,11 @@ render examples/filtering.toml -o "$out/filtering.png"
 render examples/texture-environments.toml -o "$out/texture-environments.png"
 render examples/lighting.toml -o "$out/lighting.png"
 render examples/inside-the-cube.toml -o "$out/inside-the-cube.png"
-for scene in quad_fakesphere cube_t0 floor_nearest floor_linear floor_mipmap floor_mandrill_mipmap wrap_modes; do
+render examples/surface-of-revolution.toml -o "$out/surface-of-revolution.png"
+render examples/octant-sphere.toml -o "$out/octant-sphere.png"
+render examples/mappings.toml -o "$out/mappings.png"
+render examples/spot.toml -o "$out/spot.png"
+render examples/duck.toml -o "$out/duck.png"
+for scene in quad_fakesphere cube_t0 floor_nearest floor_linear floor_mipmap floor_mandrill_mipmap wrap_modes sphere_modulate cylinder_wrap; do
   render "examples/reference/$scene.toml" -o "$out/reference-$scene.png"
 done

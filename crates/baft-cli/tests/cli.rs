@@ -245,7 +245,7 @@ fn an_empty_scene_is_an_error() {
     let msg = Case::new("[output]\nsize = [8, 8]\n").fails(&[]);
     assert!(msg.contains("no objects"), "{msg}");
     let msg = Case::new("[[objects]]\n").fails(&[]);
-    assert!(msg.contains("needs a `cube` or `blocks`"), "{msg}");
+    assert!(msg.contains("needs one of cube, blocks, mesh"), "{msg}");
 }
 
 #[test]
@@ -276,4 +276,103 @@ fn a_successful_render_replaces_the_old_output() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let img = image::open(&out).unwrap().to_rgb8();
     assert_eq!(img.dimensions(), (32, 32));
+}
+
+/// A scene drawing `mesh` (a file in the case's directory).
+fn mesh_scene(mesh: &str) -> String {
+    format!("[output]\nsize = [32, 32]\n\n[[objects]]\nmesh = \"{mesh}\"\n")
+}
+
+#[test]
+fn a_malformed_obj_line_is_named() {
+    let case = Case::new(&mesh_scene("bad.obj"));
+    std::fs::write(
+        case.path("bad.obj"),
+        "v 0 0 0\nv 1 0 0\nv 1 one 0\nf 1 2 3\n",
+    )
+    .unwrap();
+    let msg = case.fails(&[]);
+    assert!(msg.contains("bad.obj, line 3"), "{msg}");
+    assert!(
+        msg.contains("scene.toml, line 5, key `objects[0].mesh`"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn an_obj_index_out_of_range_is_named() {
+    let case = Case::new(&mesh_scene("far.obj"));
+    std::fs::write(
+        case.path("far.obj"),
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\nf 1 2 99\n",
+    )
+    .unwrap();
+    let msg = case.fails(&[]);
+    assert!(
+        msg.contains("far.obj, line 5") && msg.contains("out of bounds"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn an_mtl_naming_a_missing_texture_is_named() {
+    let case = Case::new(&mesh_scene("m.obj"));
+    std::fs::write(
+        case.path("m.mtl"),
+        "newmtl skin\nKd 1 1 1\nmap_Kd missing.png\n",
+    )
+    .unwrap();
+    std::fs::write(
+        case.path("m.obj"),
+        "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nusemtl skin\nf 1 2 3\n",
+    )
+    .unwrap();
+    let msg = case.fails(&[]);
+    assert!(
+        msg.contains("m.mtl, line 3") && msg.contains("missing.png"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn a_gltf_with_a_broken_buffer_is_an_error() {
+    let case = Case::new(&mesh_scene("box.gltf"));
+    let models = repo().join("assets/models/BoxTextured");
+    std::fs::copy(models.join("BoxTextured.gltf"), case.path("box.gltf")).unwrap();
+    std::fs::copy(
+        models.join("CesiumLogoFlat.png"),
+        case.path("CesiumLogoFlat.png"),
+    )
+    .unwrap();
+    let bin = std::fs::read(models.join("BoxTextured0.bin")).unwrap();
+    std::fs::write(case.path("BoxTextured0.bin"), &bin[..100]).unwrap();
+    let msg = case.fails(&[]);
+    assert!(
+        msg.contains("box.gltf, buffers[0]") && msg.contains("100 bytes"),
+        "{msg}"
+    );
+    // Broken JSON.
+    std::fs::write(case.path("box.gltf"), "{ \"asset\": ").unwrap();
+    let msg = case.fails(&[]);
+    assert!(
+        msg.contains("box.gltf") && msg.contains("not valid glTF"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn a_profile_of_one_point_is_an_error() {
+    let text = "[[objects]]\nrevolution = { profile = [[1.0, 0.0]] }\n";
+    let msg = Case::new(text).fails(&[]);
+    assert!(msg.contains("line 2, key `objects[0].revolution`"), "{msg}");
+    assert!(msg.contains("at least 2 points"), "{msg}");
+}
+
+#[test]
+fn a_missing_mesh_file_is_named() {
+    let msg = Case::new(&mesh_scene("nowhere.obj")).fails(&[]);
+    assert!(
+        msg.contains("key `objects[0].mesh`") && msg.contains("no such file"),
+        "{msg}"
+    );
 }

@@ -43,6 +43,16 @@ fn floor_mandrill_mipmap() {
     reference("floor_mandrill_mipmap");
 }
 
+#[test]
+fn sphere_modulate() {
+    reference("sphere_modulate");
+}
+
+#[test]
+fn cylinder_wrap() {
+    reference("cylinder_wrap");
+}
+
 /// Exact by design (SCENES.md): every pixel centre lands on a level-3
 /// texel centre, so the image must be identical, not merely close.
 #[test]
