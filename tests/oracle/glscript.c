@@ -491,27 +491,48 @@ static Img rgba_to_format(const Img *src, const TexFormat *fmt)
 }
 
 /* One box-filter mip step (see README); per channel, integer arithmetic. */
+/* One box-filter step to max(1, w/2) x max(1, h/2) (the GL 2.0 size rule for non-power-of-two
+ * levels). Along an axis of n source texels reduced to m, output texel k covers the source interval
+ * [k*n/m, (k+1)*n/m); each source texel is weighted by the length it overlaps, and the result is the
+ * weighted mean rounded half up, all in exact integer arithmetic (lengths in units of 1/m). For
+ * power-of-two sizes this is (a+b+c+d+2)>>2 over each 2x2 block, and (a+b+1)>>1 once a side is 1. */
+typedef struct { int first, count; long w[4]; } Footprint;
+
+static Footprint *footprints(int n, int m)
+{
+    Footprint *fp = xmalloc(sizeof(Footprint) * m);
+    for (int k = 0; k < m; k++) {
+        long lo = (long)k * n, hi = (long)(k + 1) * n; /* in units of 1/m source texels */
+        fp[k].first = (int)(lo / m);
+        fp[k].count = 0;
+        for (int i = fp[k].first; (long)i * m < hi && i < n; i++) {
+            long a = (long)i * m > lo ? (long)i * m : lo, b = (long)(i + 1) * m < hi ? (long)(i + 1) * m : hi;
+            if (b <= a) continue;
+            if (fp[k].count == 4) fatal("internal: mipmap footprint wider than 3 texels");
+            fp[k].w[fp[k].count++] = b - a;
+        }
+    }
+    return fp;
+}
+
 static Img box_half(const Img *s)
 {
-    if ((s->w > 1 && (s->w & 1)) || (s->h > 1 && (s->h & 1)))
-        fatal("mipmaps_box needs power-of-two sizes (got %dx%d)", s->w, s->h);
     int w = s->w > 1 ? s->w / 2 : 1, h = s->h > 1 ? s->h / 2 : 1, c = s->c;
     Img d = img_new(w, h, c);
-#define AT(r, q, ch) ((int)s->px[((size_t)(r) * s->w + (q)) * c + (ch)])
+    Footprint *fr = footprints(s->h, h), *fc = footprints(s->w, w);
+    long long total = (long long)s->w * s->h; /* the sum of the weights of one output texel */
     for (int i = 0; i < h; i++)
         for (int j = 0; j < w; j++)
             for (int ch = 0; ch < c; ch++) {
-                int v;
-                if (s->w > 1 && s->h > 1)
-                    v = (AT(2 * i, 2 * j, ch) + AT(2 * i, 2 * j + 1, ch) + AT(2 * i + 1, 2 * j, ch) +
-                         AT(2 * i + 1, 2 * j + 1, ch) + 2) >> 2;
-                else if (s->w > 1)
-                    v = (AT(0, 2 * j, ch) + AT(0, 2 * j + 1, ch) + 1) >> 1;
-                else
-                    v = (AT(2 * i, 0, ch) + AT(2 * i + 1, 0, ch) + 1) >> 1;
-                d.px[((size_t)i * w + j) * c + ch] = (unsigned char)v;
+                long long sum = 0;
+                for (int a = 0; a < fr[i].count; a++)
+                    for (int b = 0; b < fc[j].count; b++)
+                        sum += (long long)fr[i].w[a] * fc[j].w[b] *
+                               s->px[((size_t)(fr[i].first + a) * s->w + fc[j].first + b) * c + ch];
+                d.px[((size_t)i * w + j) * c + ch] = (unsigned char)((2 * sum + total) / (2 * total));
             }
-#undef AT
+    free(fr);
+    free(fc);
     return d;
 }
 
@@ -717,29 +738,34 @@ static void draw_mesh(const char *path, int normals, int texcoords)
             else if (kw[1] == 'n') push3(&o.vn, &o.nvn, &o.cvn, 3, x);
             else push3(&o.v, &o.nv, &o.cv, 3, x);
         } else if (!strcmp(kw, "f")) {
-            char *corner[4];
-            int n = 0;
-            while (n < 4 && (corner[n] = strtok_r(NULL, " \t\r\n", &save))) n++;
-            if (n != 3) fatal("%s:%d: only triangular faces are supported", path, ln);
-            for (int c = 0; c < 3; c++) {
-                /* a, a/b, a//c, a/b/c */
-                char *p = corner[c], *s1 = strchr(p, '/'), *s2 = s1 ? strchr(s1 + 1, '/') : NULL;
-                int iv = obj_index(p, o.nv, path, ln);
+            /* a polygon of n >= 3 corners, drawn as the fan (0, k, k+1) */
+            enum { MAXC = 256 };
+            int iv[MAXC], it[MAXC], in[MAXC], n = 0;
+            char *p;
+            while ((p = strtok_r(NULL, " \t\r\n", &save))) {
+                if (n == MAXC) fatal("%s:%d: face with more than %d corners", path, ln, MAXC);
+                /* a, a/b, a//c, a/b/c; indices are counted when the face is read (negative = relative) */
+                char *s1 = strchr(p, '/'), *s2 = s1 ? strchr(s1 + 1, '/') : NULL;
+                iv[n] = obj_index(p, o.nv, path, ln);
                 if (texcoords && (!s1 || s1[1] == '/' || !s1[1]))
                     fatal("%s:%d: face corner without texcoord", path, ln);
                 if (normals && (!s2 || !s2[1])) fatal("%s:%d: face corner without normal", path, ln);
-                /* GL order: normal, texcoord, then the vertex that emits them */
-                if (normals) {
-                    int in = obj_index(s2 + 1, o.nvn, path, ln);
-                    glNormal3f(o.vn[3 * in], o.vn[3 * in + 1], o.vn[3 * in + 2]);
-                }
-                if (texcoords) {
-                    int it = obj_index(s1 + 1, o.nvt, path, ln);
-                    glTexCoord2f(o.vt[2 * it], o.vt[2 * it + 1]);
-                }
-                glVertex3f(o.v[3 * iv], o.v[3 * iv + 1], o.v[3 * iv + 2]);
+                it[n] = texcoords ? obj_index(s1 + 1, o.nvt, path, ln) : 0;
+                in[n] = normals ? obj_index(s2 + 1, o.nvn, path, ln) : 0;
+                n++;
             }
-            ntri++;
+            if (n < 3) fatal("%s:%d: a face needs at least 3 corners", path, ln);
+            for (int k = 1; k + 1 < n; k++) {
+                const int tri[3] = {0, k, k + 1};
+                for (int c = 0; c < 3; c++) {
+                    int q = tri[c];
+                    /* GL order: normal, texcoord, then the vertex that emits them */
+                    if (normals) glNormal3f(o.vn[3 * in[q]], o.vn[3 * in[q] + 1], o.vn[3 * in[q] + 2]);
+                    if (texcoords) glTexCoord2f(o.vt[2 * it[q]], o.vt[2 * it[q] + 1]);
+                    glVertex3f(o.v[3 * iv[q]], o.v[3 * iv[q] + 1], o.v[3 * iv[q] + 2]);
+                }
+                ntri++;
+            }
         }
         /* other OBJ statements (o, g, s, usemtl, mtllib) are ignored */
     }

@@ -2,7 +2,9 @@
 # Re-renders every oracle image tests/reference/oracle/<name>.png from its script
 # tests/oracle/scripts/<name>.gl with glscript (Mesa llvmpipe through OSMesa), building
 # glscript first if needed.  Usage: tests/oracle/render_all.sh [NAME ...]
-# With no names it renders the scripts of every existing tests/scenes/<name>.toml pair.
+# With no names it renders the scripts of every existing tests/scenes/<name>.toml pair, among them
+# the imported-model pairs model_spot_replace, model_duck_replace and model_boxtextured_replace
+# (their glTF models are drawn from tests/oracle/models/*.obj, made by gltf_to_obj.py; see README).
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)

@@ -53,7 +53,7 @@ fn reference_scenes_with_builtin_shapes() {
         ("sphere_modulate_builtin", "sphere_modulate"),
         ("cylinder_wrap_builtin", "cylinder_wrap"),
     ] {
-        let target = render(&format!("tests/scenes/{scene}.toml"), 2);
+        let target = render(&format!("tests/scenes/variants/{scene}.toml"), 2);
         let png = repo().join(format!("tests/reference/llvmpipe/{reference}.png"));
         assert_matches(scene, &png, &target, PSNR_MIN, OFF_MAX);
     }
