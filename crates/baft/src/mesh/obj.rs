@@ -289,6 +289,41 @@ mod tests {
     }
 
     #[test]
+    fn each_material_is_a_group_with_its_colours_and_texture() {
+        let dir = tempfile::tempdir().unwrap();
+        image::RgbImage::new(2, 2)
+            .save(dir.path().join("wood.png"))
+            .unwrap();
+        write(
+            dir.path(),
+            "two.mtl",
+            "newmtl red\nKd 1 0 0\nNs 500\nnewmtl wood\nKd 0.5 0.5 0.5\nmap_Kd wood.png\n",
+        );
+        let p = write(
+            dir.path(),
+            "two.obj",
+            "mtllib two.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n\
+             usemtl red\nf 1 2 3\nusemtl wood\nf 1 3 4\n",
+        );
+        let m = load(&p).unwrap();
+        let names: Vec<&str> = m.groups.iter().map(|g| g.name.as_str()).collect();
+        assert_eq!(names, ["red", "wood"]);
+        assert_eq!((m.faces[0].group, m.faces[1].group), (0, 1));
+        let red = m.groups[0].material.as_ref().unwrap();
+        assert_eq!(red.diffuse, Some(Vec4::new(1.0, 0.0, 0.0, 1.0)));
+        assert_eq!(
+            red.shininess,
+            Some(128.0),
+            "OBJ's Ns 500 clamps to GL's 128"
+        );
+        let wood = m.groups[1].material.as_ref().unwrap();
+        assert_eq!(
+            wood.texture,
+            Some(ImageSource::File(dir.path().join("wood.png")))
+        );
+    }
+
+    #[test]
     fn malformed_lines_are_named() {
         let dir = tempfile::tempdir().unwrap();
         let p = write(
