@@ -2,29 +2,83 @@
 //! colour sum, alpha test, depth test, blending, and the write.
 //!
 //! A [`Shader`] is one draw's fragment state prepared once: a [`Sampler`]
-//! per complete texture unit (an incomplete one is dropped, as GL treats it
-//! as disabled, §3.8.10), where each unit's coordinates sit among the
-//! varyings, and whether the unit needs λ at all (it does not when the
-//! magnification and minification filters are the same non-mipmap filter).
+//! (2-D) or [`CubeSampler`] per complete texture unit (an incomplete one is
+//! dropped, as GL treats it as disabled, §3.8.10), where each unit's
+//! coordinates sit among the varyings, whether the unit needs λ at all (it
+//! does not when the magnification and minification filters are the same
+//! non-mipmap filter), and the texgen left for the fragment stage.
 
 use glam::{Vec3, Vec4};
 
 use super::state::{
     AlphaTest, Blend, BlendFactor, CompareFunc, DepthState, DrawState, TexEnv, TexEnvMode,
 };
-use super::vertex::Layout;
+use super::state::TexGen;
+use super::vertex::{Layout, generate};
 use crate::light::{Lighting, Shade};
-use crate::texture::{Format, MagFilter, MinFilter, Sampler};
+use crate::texture::{CubeSampler, Format, MagFilter, MinFilter, Sampler, TextureKind};
+use glam::Mat4;
+
+/// How a unit looks its texture up.
+pub(crate) enum Lookup<'f> {
+    /// A 2-D texture at (s/q, t/q).
+    TwoD(Sampler<'f>),
+    /// A cube map in direction (s, t, r).
+    Cube(CubeSampler<'f>),
+}
 
 /// One texture unit prepared for a draw.
 pub(crate) struct Unit<'f> {
-    pub sampler: Sampler<'f>,
+    pub lookup: Lookup<'f>,
     pub env: TexEnv,
     pub format: Format,
     /// Offset of (s, t, r, q) among the varyings.
     pub coords: usize,
     /// Whether λ decides anything for this unit's filters.
     pub needs_lod: bool,
+    /// Texgen finished per fragment: the unit's texgen, its texture matrix
+    /// and where the eye-space normal and position sit.
+    pub fragment_texgen: Option<(TexGen, Mat4, usize)>,
+}
+
+impl Unit<'_> {
+    /// The unit's (s, t, r, q) at a pixel.
+    #[inline]
+    pub fn coords(&self, var: &[f32]) -> Vec4 {
+        let c = Vec4::from_slice(&var[self.coords..self.coords + 4]);
+        match &self.fragment_texgen {
+            None => c,
+            Some((texgen, matrix, at)) => {
+                let n = Vec3::from_slice(&var[*at..*at + 3]).normalize_or_zero();
+                let eye = Vec3::from_slice(&var[*at + 3..*at + 6]).extend(1.0);
+                *matrix * generate(texgen, c, Vec4::W, eye, n, true)
+            }
+        }
+    }
+
+    /// λ of a quad whose four pixels have coordinates `c`.
+    #[inline]
+    pub fn lod(&self, c: &[Vec4; 4]) -> f32 {
+        match &self.lookup {
+            Lookup::TwoD(sampler) => {
+                let st = c.map(|v| (v.x / v.w, v.y / v.w));
+                sampler.lod(st[1].0 - st[0].0, st[1].1 - st[0].1, st[2].0 - st[0].0, st[2].1 - st[0].1)
+            }
+            Lookup::Cube(sampler) => sampler.lod(&c.map(Vec4::truncate)),
+        }
+    }
+
+    /// The filtered texel at coordinates `c`.
+    #[inline]
+    pub fn sample(&self, c: Vec4, lambda: f32) -> Vec4 {
+        match &self.lookup {
+            Lookup::TwoD(sampler) => {
+                let inv_q = 1.0 / c.w;
+                sampler.sample(c.x * inv_q, c.y * inv_q, lambda)
+            }
+            Lookup::Cube(sampler) => sampler.sample(c.truncate(), lambda),
+        }
+    }
 }
 
 /// One draw's fragment state, prepared for the rasterizer.
@@ -49,7 +103,19 @@ impl<'f> Shader<'f> {
             .take(layout.units)
             .enumerate()
             .filter_map(|(k, unit)| {
-                let sampler = Sampler::new(&unit.texture, &unit.sampler, unit.env.lod_bias)?;
+                let lookup = match unit.texture.kind() {
+                    TextureKind::TwoD => Lookup::TwoD(Sampler::new(
+                        &unit.texture,
+                        &unit.sampler,
+                        unit.env.lod_bias,
+                    )?),
+                    TextureKind::Cube => Lookup::Cube(CubeSampler::new(
+                        &unit.texture,
+                        &unit.sampler,
+                        unit.env.lod_bias,
+                        unit.seamless,
+                    )?),
+                };
                 let p = &unit.sampler;
                 let needs_lod = !matches!(
                     (p.mag_filter, p.min_filter),
@@ -61,19 +127,29 @@ impl<'f> Shader<'f> {
                     color: unit.env.color.clamp(Vec4::ZERO, Vec4::ONE),
                     ..unit.env
                 };
+                let fragment_texgen = unit
+                    .texgen
+                    .fragment_modes()
+                    .then(|| layout.normal_eye.map(|at| (unit.texgen, unit.matrix, at)))
+                    .flatten();
                 Some(Unit {
-                    sampler,
+                    lookup,
                     env,
                     format: unit.texture.format(),
                     coords: layout.tex[k],
                     needs_lod,
+                    fragment_texgen,
                 })
             })
             .collect();
         Shader {
             units,
             secondary: layout.secondary,
-            lighting: state.lighting.as_ref().zip(layout.normal_eye),
+            lighting: state
+                .lighting
+                .as_ref()
+                .filter(|_| state.shade_model == super::state::ShadeModel::PerPixel)
+                .zip(layout.normal_eye),
             alpha_test: state.alpha_test.as_ref().map(PreparedAlphaTest::new),
             depth: state.depth,
             // GL clamps the blend colour to [0, 1] when it is set (§4.1.8).

@@ -26,8 +26,8 @@ mod vertex;
 
 pub use state::{
     AlphaTest, Blend, BlendFactor, CompareFunc, CullFace, DepthState, DrawState, FrontFace,
-    MAX_TEXTURE_UNITS, PolygonOffset, Primitive, ShadeModel, TexEnv, TexEnvMode, TextureUnit,
-    Viewport,
+    MAX_TEXTURE_UNITS, PolygonOffset, Primitive, ShadeModel, TexEnv, TexEnvMode, TexGen,
+    TexGenMode, TextureUnit, Viewport,
 };
 pub use target::{MAX_TARGET_PIXELS, MAX_TARGET_SIZE, Target, check_size};
 pub use vertex::Vertex;

@@ -107,20 +107,15 @@ fn quad(
         }
     }
 
-    // Texture coordinates (s/q, t/q) per unit and pixel, and λ per unit.
-    let mut st = [[(0.0f32, 0.0f32); 4]; super::state::MAX_TEXTURE_UNITS];
+    // Texture coordinates per unit and pixel, and λ per unit.
+    let mut coords = [[Vec4::ZERO; 4]; super::state::MAX_TEXTURE_UNITS];
     let mut lod = [0.0f32; super::state::MAX_TEXTURE_UNITS];
     for (u, unit) in shader.units.iter().enumerate() {
         for k in 0..4 {
-            let c = &var[k][unit.coords..unit.coords + 4];
-            let inv_q = 1.0 / c[3];
-            st[u][k] = (c[0] * inv_q, c[1] * inv_q);
+            coords[u][k] = unit.coords(&var[k]);
         }
         if unit.needs_lod {
-            let [p0, p1, p2, _] = st[u];
-            lod[u] = unit
-                .sampler
-                .lod(p1.0 - p0.0, p1.1 - p0.1, p2.0 - p0.0, p2.1 - p0.1);
+            lod[u] = unit.lod(&coords[u]);
         }
     }
 
@@ -145,8 +140,7 @@ fn quad(
             ),
         };
         for (u, unit) in shader.units.iter().enumerate() {
-            let (s, t) = st[u][k];
-            let texel = unit.sampler.sample(s, t, lod[u]);
+            let texel = unit.sample(coords[u][k], lod[u]);
             color = tex_env(unit.env.mode, unit.format, color, texel, unit.env.color);
         }
         if let Some(sec) = secondary {

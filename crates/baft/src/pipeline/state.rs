@@ -170,26 +170,105 @@ impl Default for TexEnv {
     }
 }
 
+named_enum! {
+    /// A texture-coordinate generation mode (GL 1.5 §2.11.4, `glTexGen`).
+    TexGenMode {
+        /// The plane's dot product with the object coordinates.
+        ObjectLinear = "object_linear",
+        /// The (eye-space) plane's dot product with the eye coordinates.
+        EyeLinear = "eye_linear",
+        /// The lecture's sphere map: `(½(rx/p + 1), ½(ry/p + 1))`,
+        /// `p = √(rx² + ry² + (rz + 1)²)`; s and t only.
+        SphereMap = "sphere_map",
+        /// The reflected direction `r = u − 2(u·n)n`; s, t and r only.
+        ReflectionMap = "reflection_map",
+        /// The eye-space normal; s, t and r only.
+        NormalMap = "normal_map",
+    }
+}
+
+impl TexGenMode {
+    /// Whether the mode is linear in the vertex position (so generating it
+    /// per fragment would change nothing).
+    pub fn is_linear(self) -> bool {
+        matches!(self, TexGenMode::ObjectLinear | TexGenMode::EyeLinear)
+    }
+}
+
+/// Texture-coordinate generation for one unit (GL 1.5 §2.11.4).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TexGen {
+    /// For s, t, r and q: a mode, or `None` to keep the vertex's own.
+    pub modes: [Option<TexGenMode>; 4],
+    /// OBJECT_LINEAR planes (GL's defaults: s = x, t = y, r = q = 0).
+    pub object_planes: [Vec4; 4],
+    /// EYE_LINEAR planes, in eye coordinates: GL multiplies the plane given
+    /// by the inverse of the modelview matrix current at `glTexGen`.
+    pub eye_planes: [Vec4; 4],
+    /// Beyond GL: evaluate the non-linear modes (sphere, reflection and
+    /// normal maps) per fragment from the interpolated eye position and
+    /// normal, instead of per vertex.
+    pub per_fragment: bool,
+}
+
+impl Default for TexGen {
+    fn default() -> Self {
+        let planes = [Vec4::X, Vec4::Y, Vec4::ZERO, Vec4::ZERO];
+        TexGen {
+            modes: [None; 4],
+            object_planes: planes,
+            eye_planes: planes,
+            per_fragment: false,
+        }
+    }
+}
+
+impl TexGen {
+    /// The same mode on s, t and (for modes with three coordinates) r.
+    pub fn all(mode: TexGenMode) -> Self {
+        let r = (mode != TexGenMode::SphereMap).then_some(mode);
+        TexGen {
+            modes: [Some(mode), Some(mode), r, None],
+            ..TexGen::default()
+        }
+    }
+
+    pub fn is_enabled(&self) -> bool {
+        self.modes.iter().any(Option::is_some)
+    }
+
+    /// Whether any coordinate is generated per fragment.
+    pub fn fragment_modes(&self) -> bool {
+        self.per_fragment && self.modes.iter().flatten().any(|m| !m.is_linear())
+    }
+}
+
 /// One texture unit: a texture, how it is sampled, how its value combines
-/// with the fragment's colour, and its texture matrix.
+/// with the fragment's colour, how its coordinates are made, and its texture
+/// matrix.
 #[derive(Clone, Debug)]
 pub struct TextureUnit {
     pub texture: Arc<Texture>,
     pub sampler: SamplerParams,
     pub env: TexEnv,
-    /// Applied to (s, t, r, q) per vertex (GL 1.5 §2.11.2).
+    pub texgen: TexGen,
+    /// Applied to (s, t, r, q) after texgen (GL 1.5 §2.11.2).
     pub matrix: Mat4,
+    /// Cube maps: filter across face edges (GL 3.2's seamless cube maps).
+    pub seamless: bool,
 }
 
 impl TextureUnit {
     /// `texture` with its sampler parameters, GL's default environment
-    /// (MODULATE) and an identity texture matrix.
+    /// (MODULATE), no texgen and an identity texture matrix.
     pub fn new(texture: Arc<Texture>, sampler: SamplerParams) -> Self {
         TextureUnit {
             texture,
             sampler,
             env: TexEnv::default(),
+            texgen: TexGen::default(),
             matrix: Mat4::IDENTITY,
+            seamless: false,
         }
     }
 }

@@ -9,7 +9,7 @@
 
 use glam::{Mat3, Mat4, Vec3, Vec4};
 
-use super::state::{DrawState, MAX_TEXTURE_UNITS, Primitive, ShadeModel};
+use super::state::{DrawState, MAX_TEXTURE_UNITS, Primitive, ShadeModel, TexGen, TexGenMode};
 use crate::light::Shade;
 use crate::transform::normal_matrix;
 
@@ -84,6 +84,9 @@ impl Layout {
     pub fn new(state: &DrawState) -> Layout {
         let lighting = state.lighting.as_ref();
         let per_pixel = lighting.is_some() && state.shade_model == ShadeModel::PerPixel;
+        // The fragment stage needs the eye-space normal and position for
+        // per-pixel lighting and for texgen evaluated per fragment.
+        let needs_eye = per_pixel || state.textures.iter().any(|u| u.texgen.fragment_modes());
         let mut next = 4;
         let mut take = |n: usize| {
             let at = next;
@@ -98,7 +101,7 @@ impl Layout {
         for slot in tex.iter_mut().take(units) {
             *slot = take(4);
         }
-        let normal_eye = per_pixel.then(|| take(6));
+        let normal_eye = needs_eye.then(|| take(6));
         let interpolated = take(0);
         let back = lighting
             .filter(|l| l.model.two_side && !per_pixel)
@@ -169,36 +172,82 @@ impl<'s> VertexStage<'s> {
         let mut put = |at: usize, value: Vec4, n: usize| {
             var[at..at + n].copy_from_slice(&value.to_array()[..n]);
         };
+        // Eye coordinates and the eye-space normal, for lighting and texgen.
+        let eye = s.modelview * v.position;
+        let normal = || {
+            let n = self.normals * v.normal;
+            if s.normalize { n.normalize_or_zero() } else { n }
+        };
+        let n = normal();
+        if let Some(at) = layout.normal_eye {
+            put(at, n.extend(0.0), 3);
+            put(at + 3, (eye.truncate() / eye.w).extend(0.0), 3);
+        }
         match &s.lighting {
             None => put(COLOR, v.color.clamp(Vec4::ZERO, Vec4::ONE), 4),
+            Some(lighting) if s.shade_model == ShadeModel::PerPixel => {
+                put(COLOR, lighting.front.diffuse, 4);
+            }
             Some(lighting) => {
-                let eye = s.modelview * v.position;
-                let mut n = self.normals * v.normal;
-                if s.normalize {
-                    n = n.normalize_or_zero();
-                }
-                if let Some(at) = layout.normal_eye {
-                    put(at, n.extend(0.0), 3);
-                    put(at + 3, (eye.truncate() / eye.w).extend(0.0), 3);
-                    put(COLOR, lighting.front.diffuse, 4);
-                } else {
-                    let front = lighting.shade(eye, n, &lighting.front);
-                    put_shade(&mut put, layout, COLOR, layout.secondary, front);
-                    if let Some(at) = layout.back {
-                        let back = lighting.shade(eye, -n, &lighting.back);
-                        put_shade(&mut put, layout, at, Some(at + 4), back);
-                    }
+                let front = lighting.shade(eye, n, &lighting.front);
+                put_shade(&mut put, layout, COLOR, layout.secondary, front);
+                if let Some(at) = layout.back {
+                    let back = lighting.shade(eye, -n, &lighting.back);
+                    put_shade(&mut put, layout, at, Some(at + 4), back);
                 }
             }
         }
         for (k, unit) in s.textures.iter().enumerate().take(layout.units) {
-            put(layout.tex[k], unit.matrix * v.texcoords[k], 4);
+            let tc = generate(&unit.texgen, v.texcoords[k], v.position, eye, n, false);
+            // With texgen finished per fragment, the matrix is applied there.
+            let tc = if unit.texgen.fragment_modes() { tc } else { unit.matrix * tc };
+            put(layout.tex[k], tc, 4);
         }
         ClipVertex {
             clip: self.mvp * v.position,
             var,
         }
     }
+}
+
+/// Texture-coordinate generation (GL 1.5 §2.11.4) for one vertex or
+/// fragment: `given` are its own coordinates, `object` and `eye` its
+/// positions, `n` the eye-space normal. With `fragment` false, modes left
+/// for the fragment stage keep `given`; with it true, only those are made.
+pub(crate) fn generate(
+    texgen: &TexGen,
+    given: Vec4,
+    object: Vec4,
+    eye: Vec4,
+    n: Vec3,
+    fragment: bool,
+) -> Vec4 {
+    if !texgen.is_enabled() {
+        return given;
+    }
+    let deferred = |m: TexGenMode| texgen.per_fragment && !m.is_linear();
+    let mut out = given.to_array();
+    // u: the unit vector from the eye to the vertex; r = u − 2(n·u)n.
+    let u = (eye.truncate() / eye.w).normalize_or_zero();
+    let r = u - 2.0 * n.dot(u) * n;
+    for (k, mode) in texgen.modes.iter().enumerate() {
+        let Some(mode) = *mode else { continue };
+        if deferred(mode) != fragment {
+            continue;
+        }
+        out[k] = match mode {
+            TexGenMode::ObjectLinear => texgen.object_planes[k].dot(object),
+            TexGenMode::EyeLinear => texgen.eye_planes[k].dot(eye),
+            TexGenMode::SphereMap => {
+                let m = 2.0 * (r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0)).sqrt();
+                let c = if k == 0 { r.x } else { r.y };
+                if m > 0.0 { c / m + 0.5 } else { 0.5 }
+            }
+            TexGenMode::ReflectionMap => r[k.min(2)],
+            TexGenMode::NormalMap => n[k.min(2)],
+        };
+    }
+    Vec4::from_array(out)
 }
 
 fn put_shade(
@@ -271,6 +320,42 @@ pub(crate) fn assemble(primitive: Primitive, n: usize, mut emit: impl FnMut([usi
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_sphere_map_formula_at_known_directions() {
+        let tg = TexGen::all(TexGenMode::SphereMap);
+        let at = |eye: Vec3, n: Vec3| {
+            let st = generate(&tg, Vec4::W, Vec4::W, eye.extend(1.0), n.normalize(), false);
+            (st.x, st.y)
+        };
+        // Looking straight at a face turned to the eye: r = (0, 0, 1), the
+        // centre of the map.
+        let (s, t) = at(Vec3::new(0.0, 0.0, -3.0), Vec3::Z);
+        assert!((s - 0.5).abs() < 1e-6 && (t - 0.5).abs() < 1e-6);
+        // A normal at 45° upwards reflects the view ray straight up:
+        // r = (0, 1, 0), p = √2, t = ½(1/√2 + 1).
+        let (s, t) = at(Vec3::new(0.0, 0.0, -3.0), Vec3::new(0.0, 1.0, 1.0));
+        assert!((s - 0.5).abs() < 1e-6);
+        assert!((t - 0.5 * (1.0 / 2f32.sqrt() + 1.0)).abs() < 1e-5, "{t}");
+    }
+
+    #[test]
+    fn reflection_and_normal_maps_and_planes() {
+        let n = Vec3::new(0.0, 1.0, 1.0).normalize();
+        let eye = Vec4::new(0.0, 0.0, -2.0, 1.0);
+        let r = generate(&TexGen::all(TexGenMode::ReflectionMap), Vec4::W, Vec4::W, eye, n, false);
+        assert!(r.truncate().abs_diff_eq(Vec3::Y, 1e-6), "{r}");
+        assert_eq!(r.w, 1.0, "q is left alone");
+        let m = generate(&TexGen::all(TexGenMode::NormalMap), Vec4::W, Vec4::W, eye, n, false);
+        assert!(m.truncate().abs_diff_eq(n, 1e-6));
+        let lin = TexGen::all(TexGenMode::ObjectLinear);
+        let o = generate(&lin, Vec4::ZERO, Vec4::new(3.0, 4.0, 5.0, 1.0), eye, n, false);
+        assert_eq!(o, Vec4::new(3.0, 4.0, 0.0, 0.0), "GL's default planes: s = x, t = y, r = 0");
+        // Per-fragment modes are skipped per vertex and done per fragment.
+        let pf = TexGen { per_fragment: true, ..TexGen::all(TexGenMode::ReflectionMap) };
+        assert_eq!(generate(&pf, Vec4::W, Vec4::W, eye, n, false), Vec4::W);
+        assert!(generate(&pf, Vec4::W, Vec4::W, eye, n, true).truncate().abs_diff_eq(Vec3::Y, 1e-6));
+    }
 
     fn triangles(p: Primitive, n: usize) -> Vec<([usize; 3], usize)> {
         let mut out = Vec::new();

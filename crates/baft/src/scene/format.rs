@@ -25,6 +25,14 @@ pub struct SceneFile {
     pub textures: BTreeMap<String, Texture>,
     #[serde(default)]
     pub objects: Vec<Object>,
+    pub skybox: Option<Skybox>,
+}
+
+/// A background drawn from a cube map, behind everything.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Skybox {
+    pub texture: String,
 }
 
 #[derive(Debug, Deserialize)]
@@ -143,6 +151,12 @@ pub struct Material {
 pub struct Texture {
     pub file: Option<String>,
     pub procedural: Option<String>,
+    pub cube: Option<CubeSource>,
+    /// Degrees: a pre-filtered, blurred cube map (chrome).
+    pub blur: Option<f64>,
+    /// The face size of the blurred map (default 32).
+    pub blur_size: Option<u32>,
+    pub seamless: Option<bool>,
     pub size: Option<[u32; 2]>,
     pub format: Option<String>,
     pub wrap: Option<String>,
@@ -158,6 +172,36 @@ pub struct Texture {
     pub max_lod: Option<f64>,
     pub base_level: Option<u32>,
     pub max_level: Option<u32>,
+}
+
+/// Where a cube map's six faces come from.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CubeSource {
+    pub posx: Option<String>,
+    pub negx: Option<String>,
+    pub posy: Option<String>,
+    pub negy: Option<String>,
+    pub posz: Option<String>,
+    pub negz: Option<String>,
+    /// One image, a horizontal (4:3) or vertical (3:4) cross.
+    pub cross: Option<String>,
+    /// One image, six faces in a row or column: +X −X +Y −Y +Z −Z.
+    pub strip: Option<String>,
+    /// Rendered from the scene at each frame.
+    pub render: Option<RenderCube>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RenderCube {
+    pub at: [f64; 3],
+    pub size: Option<u32>,
+    /// Names of objects not drawn into the map (the mirror itself).
+    #[serde(default)]
+    pub hide: Vec<String>,
+    pub near: Option<f64>,
+    pub far: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -205,10 +249,60 @@ pub struct Object {
     #[serde(default)]
     pub faces: BTreeMap<String, CubeFace>,
     pub mapping: Option<Mapping>,
+    /// Unit 0's texture-coordinate generation and texture matrix.
+    pub texgen: Option<TexGen>,
+    pub texture_matrix: Option<Vec<TransformOp>>,
+    /// Further texture units (1, 2, 3), applied after unit 0.
+    pub units: Option<Vec<Unit>>,
     /// `"flat"`, `"smooth"` or `"file"`.
     pub normals: Option<String>,
     /// Degrees: smooth normals do not average across sharper edges.
     pub crease: Option<f64>,
+}
+
+/// A texture unit beyond the object's first.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Unit {
+    pub texture: String,
+    pub env: Option<String>,
+    pub env_color: Option<Vec<f64>>,
+    pub texgen: Option<TexGen>,
+    pub texture_matrix: Option<Vec<TransformOp>>,
+}
+
+/// `texgen = "reflection_map"`, or a table.
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum TexGen {
+    Mode(String),
+    Table(TexGenTable),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TexGenTable {
+    /// The mode of s, t and (but for sphere_map) r.
+    pub mode: Option<String>,
+    /// Or a mode per coordinate.
+    pub s: Option<String>,
+    pub t: Option<String>,
+    pub r: Option<String>,
+    pub q: Option<String>,
+    /// `"world"` (default) or `"eye"`.
+    pub space: Option<String>,
+    pub per_fragment: Option<bool>,
+    /// OBJECT_LINEAR and EYE_LINEAR planes per coordinate.
+    pub planes: Option<Planes>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Planes {
+    pub s: Option<[f64; 4]>,
+    pub t: Option<[f64; 4]>,
+    pub r: Option<[f64; 4]>,
+    pub q: Option<[f64; 4]>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -18,7 +18,8 @@ use glam::{DVec3, Mat4, Vec3, Vec4};
 use super::format as f;
 use super::source::{KeyPath, Source};
 use super::{
-    Camera, LightSpace, Object, ObjectDraw, Op, Projection, Scene, SceneLight, SceneTexture,
+    Camera, DynamicCube, LightSpace, Object, ObjectDraw, Op, Projection, Scene, SceneLight,
+    SceneTexture, TexSpace, UnitSetup,
 };
 use crate::error::{Error, Result};
 use crate::light::{Light, LightModel, Material};
@@ -26,7 +27,8 @@ use crate::mesh::shapes::{self, ShapeError};
 use crate::mesh::{self, ImageSource, Mesh, MeshMaterial, Normals};
 use crate::pipeline::{
     AlphaTest, Blend, BlendFactor, CompareFunc, CullFace, DepthState, DrawState, FrontFace,
-    PolygonOffset, Primitive, ShadeModel, TexEnv, TexEnvMode, Vertex, check_size,
+    PolygonOffset, Primitive, ShadeModel, TexEnv, TexEnvMode, TexGen, TexGenMode, Vertex,
+    check_size,
 };
 use crate::texture::{
     Format, MagFilter, MinFilter, RowOrder, Sampler, SamplerParams, TexImage, Texture, Wrap,
@@ -155,6 +157,32 @@ impl Resolver<'_> {
             .enumerate()
             .map(|(i, o)| self.object(o, !lights.is_empty(), &root.key("objects").index(i)))
             .collect::<Result<Vec<_>>>()?;
+        let skybox = match &file.skybox {
+            None => None,
+            Some(sky) => {
+                let at = root.key("skybox").key("texture");
+                let t = self.texture_ref(&at, &sky.texture)?;
+                if t.texture.kind() != crate::texture::TextureKind::Cube {
+                    return Err(self.err(&at, format!("the skybox needs a cube map, and `{}` is 2-D", t.name)));
+                }
+                Some(t)
+            }
+        };
+        let names: Vec<&str> = objects.iter().filter_map(|o| o.name.as_deref()).collect();
+        let mut dynamic = Vec::new();
+        for (name, t) in &self.textures {
+            if let Some(d) = &t.dynamic {
+                for (i, hidden) in d.hide.iter().enumerate() {
+                    if !names.contains(&hidden.as_str()) {
+                        return Err(self.err(
+                            &root.key("textures").key(name).key("cube").key("render").key("hide").index(i),
+                            format!("no object named `{hidden}` to hide (named: {})", names.join(", ")),
+                        ));
+                    }
+                }
+                dynamic.push(t.clone());
+            }
+        }
         Ok(Scene {
             file: self.src.file.to_path_buf(),
             size,
@@ -164,7 +192,98 @@ impl Resolver<'_> {
             lights,
             objects,
             fps,
+            skybox,
+            dynamic,
         })
+    }
+
+    /// A texgen as the scene gives it, and the space of its vectors.
+    fn texgen(&self, spec: &f::TexGen, at: &KeyPath) -> Result<UnitSetup> {
+        let mode = |key: &KeyPath, name: &str| {
+            self.named(key, name, TexGenMode::parse, TexGenMode::NAMES, "texgen mode")
+        };
+        let table = match spec {
+            f::TexGen::Mode(name) => {
+                return Ok(UnitSetup {
+                    texgen: TexGen::all(mode(at, name)?),
+                    ..UnitSetup::default()
+                });
+            }
+            f::TexGen::Table(t) => t,
+        };
+        let mut texgen = TexGen::default();
+        let each = [&table.s, &table.t, &table.r, &table.q];
+        match (&table.mode, each.iter().any(|m| m.is_some())) {
+            (Some(_), true) => {
+                return Err(self.err(at, "give `mode` for all coordinates, or `s`, `t`, `r`, `q`, not both"));
+            }
+            (None, false) => return Err(self.err(at, "a texgen needs a `mode`")),
+            (Some(name), false) => texgen = TexGen::all(mode(&at.key("mode"), name)?),
+            (None, true) => {
+                for (k, (key, m)) in ["s", "t", "r", "q"].iter().zip(each).enumerate() {
+                    let Some(name) = m else { continue };
+                    let m = mode(&at.key(key), name)?;
+                    let allowed = match m {
+                        TexGenMode::SphereMap => k < 2,
+                        TexGenMode::ReflectionMap | TexGenMode::NormalMap => k < 3,
+                        _ => true,
+                    };
+                    if !allowed {
+                        return Err(self.err(
+                            &at.key(key),
+                            format!("{} does not apply to the {key} coordinate (GL 1.5 §2.11.4)", m.name()),
+                        ));
+                    }
+                    texgen.modes[k] = Some(m);
+                }
+            }
+        }
+        if let Some(p) = &table.planes {
+            for (k, (key, plane)) in ["s", "t", "r", "q"].iter().zip([p.s, p.t, p.r, p.q]).enumerate() {
+                if let Some(v) = plane {
+                    let pat = at.key("planes").key(key);
+                    let mut c = [0.0f32; 4];
+                    for (i, x) in v.iter().enumerate() {
+                        c[i] = self.f32(&pat.index(i), *x)?;
+                    }
+                    texgen.object_planes[k] = Vec4::from_array(c);
+                    texgen.eye_planes[k] = Vec4::from_array(c);
+                }
+            }
+        }
+        texgen.per_fragment = table.per_fragment.unwrap_or(false);
+        let space = match table.space.as_deref() {
+            None | Some("world") => TexSpace::World,
+            Some("eye") => TexSpace::Eye,
+            Some(other) => {
+                return Err(self.err(
+                    &at.key("space"),
+                    format!("unknown texgen space `{other}`; expected world or eye"),
+                ));
+            }
+        };
+        Ok(UnitSetup {
+            texgen,
+            space,
+            matrix: Vec::new(),
+        })
+    }
+
+    /// A unit's texgen and texture matrix.
+    fn unit_setup(
+        &self,
+        texgen: Option<&f::TexGen>,
+        matrix: Option<&Vec<f::TransformOp>>,
+        at: &KeyPath,
+    ) -> Result<UnitSetup> {
+        let mut setup = match texgen {
+            Some(t) => self.texgen(t, &at.key("texgen"))?,
+            None => UnitSetup::default(),
+        };
+        if let Some(ops) = matrix {
+            setup.matrix = self.ops(ops, &at.key("texture_matrix"))?;
+        }
+        Ok(setup)
     }
 
     // ---- values ----------------------------------------------------------
@@ -629,13 +748,30 @@ impl Resolver<'_> {
     }
 
     fn texture(&self, name: &str, t: &f::Texture, at: &KeyPath) -> Result<SceneTexture> {
+        let sources = [t.file.is_some(), t.procedural.is_some(), t.cube.is_some()];
+        match sources.iter().filter(|s| **s).count() {
+            0 => {
+                return Err(self.err(at, "a texture needs a `file`, a `procedural` or a `cube` source"));
+            }
+            1 => {}
+            _ => {
+                return Err(self.err(at, "a texture has one source: `file`, `procedural` or `cube`"));
+            }
+        }
+        if let Some(cube) = &t.cube {
+            return self.cube_texture(name, t, cube, at);
+        }
+        for (key, given) in [
+            ("blur", t.blur.is_some()),
+            ("blur_size", t.blur_size.is_some()),
+            ("seamless", t.seamless.is_some()),
+        ] {
+            if given {
+                return Err(self.err(&at.key(key), format!("`{key}` applies to cube maps only")));
+            }
+        }
         let (level0, natural) = match (&t.file, &t.procedural) {
-            (Some(_), Some(_)) => {
-                return Err(self.err(at, "a texture has either `file` or `procedural`, not both"));
-            }
-            (None, None) => {
-                return Err(self.err(at, "a texture needs a `file` or a `procedural` source"));
-            }
+            (Some(_), Some(_)) | (None, None) => unreachable!("one source, checked above"),
             (Some(file), None) => {
                 if t.size.is_some() {
                     return Err(self.err(
@@ -729,6 +865,144 @@ impl Resolver<'_> {
             name: name.to_string(),
             texture: Arc::new(texture),
             sampler,
+            seamless: false,
+            dynamic: None,
+        })
+    }
+
+    /// A cube map: six files, a cross, a strip, or rendered from the scene.
+    fn cube_texture(
+        &self,
+        name: &str,
+        t: &f::Texture,
+        c: &f::CubeSource,
+        at: &KeyPath,
+    ) -> Result<SceneTexture> {
+        use crate::texture::cubemap::{self, Layout};
+        let cat = at.key("cube");
+        let files = [&c.posx, &c.negx, &c.posy, &c.negy, &c.posz, &c.negz];
+        let kinds = [
+            files.iter().any(|f| f.is_some()),
+            c.cross.is_some(),
+            c.strip.is_some(),
+            c.render.is_some(),
+        ];
+        if kinds.iter().filter(|k| **k).count() != 1 {
+            return Err(self.err(
+                &cat,
+                "a cube map has six faces (posx … negz), a `cross`, a `strip` or a `render`, one of them",
+            ));
+        }
+        if t.size.is_some() {
+            return Err(self.err(&at.key("size"), "`size` applies to procedural textures only"));
+        }
+        if let Some(f::Mipmaps::Files(_)) = &t.mipmaps {
+            return Err(self.err(&at.key("mipmaps"), "mip level files apply to 2-D textures"));
+        }
+        // Faces are read top row first: GL's cube-face orientation (table 3.20).
+        let load_top_down = |key: KeyPath, file: &str| -> Result<(TexImage, Format)> {
+            let path = self.dir.join(file);
+            load_image(&path, RowOrder::TopDown).map_err(|e| {
+                self.err(&key, format!("cannot load image {}: {}", path.display(), image_reason(&e)))
+            })
+        };
+        let mut dynamic = None;
+        let (faces, natural): ([TexImage; 6], Format) = if kinds[0] {
+            let mut faces = Vec::with_capacity(6);
+            let mut format = Format::Rgb;
+            for (face, file) in crate::texture::CubeFace::ALL.iter().zip(files) {
+                let key = cat.key(face.name());
+                let Some(file) = file else {
+                    return Err(self.err(&cat, format!("the cube map's `{}` face is missing", face.name())));
+                };
+                let (image, f) = load_top_down(key, file)?;
+                format = f;
+                faces.push(image);
+            }
+            (faces.try_into().expect("six faces"), format)
+        } else if let Some(render) = &c.render {
+            let rat = cat.key("render");
+            let size = render.size.unwrap_or(256);
+            if !(1..=4096).contains(&size) {
+                return Err(self.err(&rat.key("size"), "size must be 1 to 4096"));
+            }
+            let (near, far) = (render.near.unwrap_or(0.05), render.far.unwrap_or(100.0));
+            let (near, far) = self.near_far(&rat, near, far, true)?;
+            dynamic = Some(DynamicCube {
+                at: self.vec3(&rat.key("at"), render.at)?.as_vec3(),
+                size,
+                hide: render.hide.clone(),
+                near,
+                far,
+                mipmaps: false,
+                blur: None,
+            });
+            let black = || TexImage::filled(size, size, [0, 0, 0, 255]).expect("a valid size");
+            ([black(), black(), black(), black(), black(), black()], Format::Rgb)
+        } else {
+            let (key, file, layout) = match (&c.cross, &c.strip) {
+                (Some(f), _) => (cat.key("cross"), f, None),
+                (_, Some(f)) => (cat.key("strip"), f, Some(Layout::Strip)),
+                _ => unreachable!("one kind, checked above"),
+            };
+            let (image, format) = load_top_down(key.clone(), file)?;
+            let layout = layout.unwrap_or(if image.width() >= image.height() {
+                Layout::HorizontalCross
+            } else {
+                Layout::VerticalCross
+            });
+            let faces = cubemap::split(&image, layout).map_err(|e| self.err(&key, e.to_string()))?;
+            (faces, format)
+        };
+        let format = match &t.format {
+            None => natural,
+            Some(name) => self.named(&at.key("format"), name, Format::parse, Format::NAMES, "texture format")?,
+        };
+        let mut texture = Texture::cube(format, faces).map_err(|e| self.err(&cat, e.to_string()))?;
+        let mut sampler = self.sampler(t, at)?;
+        // REPEAT makes no sense on a cube face: unless told, clamp to the edge.
+        if t.wrap.is_none() && t.wrap_s.is_none() {
+            sampler.wrap_s = Wrap::ClampToEdge;
+        }
+        if t.wrap.is_none() && t.wrap_t.is_none() {
+            sampler.wrap_t = Wrap::ClampToEdge;
+        }
+        if let Some(angle) = t.blur {
+            let angle = self.f32(&at.key("blur"), angle)?;
+            let size = t.blur_size.unwrap_or(32);
+            texture = cubemap::blurred(&texture, angle, size).map_err(|e| self.err(&at.key("blur"), e.to_string()))?;
+        }
+        let wants_mipmaps = match &t.mipmaps {
+            None => sampler.min_filter.uses_mipmaps(),
+            Some(f::Mipmaps::Generated(kind)) if kind == "box" => true,
+            Some(f::Mipmaps::Generated(kind)) if kind == "none" => false,
+            Some(f::Mipmaps::Generated(other)) => {
+                return Err(self.err(
+                    &at.key("mipmaps"),
+                    format!("unknown mipmaps `{other}`; expected \"box\" or \"none\""),
+                ));
+            }
+            Some(f::Mipmaps::Files(_)) => unreachable!("refused above"),
+        };
+        if wants_mipmaps {
+            texture = texture.with_box_mipmaps();
+        }
+        if crate::texture::CubeSampler::new(&texture, &sampler, 0.0, false).is_none() {
+            return Err(self.err(
+                at,
+                "min_filter needs mip levels the cube map does not have: give mipmaps = \"box\"",
+            ));
+        }
+        if let Some(d) = &mut dynamic {
+            d.mipmaps = wants_mipmaps;
+            d.blur = t.blur.map(|b| (b as f32, t.blur_size.unwrap_or(32)));
+        }
+        Ok(SceneTexture {
+            name: name.to_string(),
+            texture: Arc::new(texture),
+            sampler,
+            seamless: t.seamless.unwrap_or(false),
+            dynamic,
         })
     }
 
@@ -973,12 +1247,45 @@ impl Resolver<'_> {
                 ));
             }
         }
+        let unit0 = self.unit_setup(o.texgen.as_ref(), o.texture_matrix.as_ref(), at)?;
+        let mut units = Vec::new();
+        for (i, u) in o.units.iter().flatten().enumerate() {
+            let uat = at.key("units").index(i);
+            if i + 2 > crate::pipeline::MAX_TEXTURE_UNITS {
+                return Err(self.err(
+                    &uat,
+                    format!("an object has at most {} texture units", crate::pipeline::MAX_TEXTURE_UNITS),
+                ));
+            }
+            let mut env = TexEnv::default();
+            if let Some(name) = &u.env {
+                env.mode = self.named(&uat.key("env"), name, TexEnvMode::parse, TexEnvMode::NAMES, "texture environment")?;
+            }
+            env.color = self.opt_unit_color(&uat.key("env_color"), u.env_color.as_ref(), Vec4::ZERO)?;
+            units.push(super::ExtraUnit {
+                texture: self.texture_ref(&uat.key("texture"), &u.texture)?,
+                env,
+                setup: self.unit_setup(u.texgen.as_ref(), u.texture_matrix.as_ref(), &uat)?,
+            });
+        }
+        let mut draws = draws;
+        if !units.is_empty() {
+            // Units without texgen read the object's one set of coordinates.
+            for d in &mut draws {
+                for v in &mut d.vertices {
+                    let tc = v.texcoords[0];
+                    v.texcoords.iter_mut().skip(1).for_each(|t| *t = tc);
+                }
+            }
+        }
         Ok(Object {
             name: o.name.clone(),
             transform,
             state,
             lit: o.lighting.unwrap_or(scene_lit),
             env,
+            unit0,
+            units,
             front,
             back,
             draws,
@@ -1395,6 +1702,8 @@ impl Resolver<'_> {
             name: name.clone(),
             texture: Arc::new(texture),
             sampler,
+            seamless: false,
+            dynamic: None,
         };
         self.model_textures.borrow_mut().insert(name, t.clone());
         Ok(t)
@@ -1500,5 +1809,15 @@ fn material_of(m: &MeshMaterial) -> Material {
         specular: m.specular.unwrap_or(d.specular),
         emission: m.emission.unwrap_or(d.emission),
         shininess: m.shininess.unwrap_or(d.shininess),
+    }
+}
+
+/// Why an image did not load, without repeating its path.
+fn image_reason(e: &Error) -> String {
+    match e {
+        Error::Io { source, .. } if source.kind() == std::io::ErrorKind::NotFound => "no such file".to_string(),
+        Error::Io { source, .. } => source.to_string(),
+        Error::Image { message, .. } => message.clone(),
+        other => other.to_string(),
     }
 }

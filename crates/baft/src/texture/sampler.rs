@@ -172,7 +172,15 @@ impl<'t> Sampler<'t> {
     /// Returns `None` if the texture is not complete for these parameters
     /// (§3.8.10): GL then behaves as if texturing were disabled.
     pub fn new(texture: &'t Texture, params: &SamplerParams, unit_bias: f32) -> Option<Self> {
-        let stored = texture.levels();
+        Sampler::for_levels(texture.levels(), params, unit_bias)
+    }
+
+    /// As [`Sampler::new`], for one chain of levels (a cube map's face).
+    pub fn for_levels(
+        stored: &'t [TexImage],
+        params: &SamplerParams,
+        unit_bias: f32,
+    ) -> Option<Self> {
         let base = params.base_level as usize;
         let base_image = stored.get(base)?;
         let mut levels = vec![Level::new(base_image)];
@@ -265,6 +273,52 @@ impl<'t> Sampler<'t> {
         }
     }
 
+    /// Which levels λ reads and how they blend (eq. 3.20, 3.21): the
+    /// magnification/minification choice included. Levels are relative to
+    /// the base level.
+    pub(crate) fn levels_for(&self, lambda: f32) -> LevelChoice {
+        let q = self.levels.len() - 1;
+        let linear = |minifying: bool| {
+            if minifying {
+                matches!(
+                    self.min,
+                    MinFilter::Linear | MinFilter::LinearMipmapNearest | MinFilter::LinearMipmapLinear
+                )
+            } else {
+                self.mag == MagFilter::Linear
+            }
+        };
+        if !(lambda > self.c) {
+            return LevelChoice::One(0, linear(false));
+        }
+        let lin = linear(true);
+        match self.min {
+            MinFilter::Nearest | MinFilter::Linear => LevelChoice::One(0, lin),
+            MinFilter::NearestMipmapNearest | MinFilter::LinearMipmapNearest => {
+                let d = if lambda <= 0.5 { 0 } else { ((lambda + 0.5).ceil() as usize - 1).min(q) };
+                LevelChoice::One(d, lin)
+            }
+            MinFilter::NearestMipmapLinear | MinFilter::LinearMipmapLinear => {
+                if lambda >= q as f32 {
+                    LevelChoice::One(q, lin)
+                } else {
+                    let d1 = floor(lambda) as usize;
+                    LevelChoice::Two(d1, lambda - floor(lambda), lin)
+                }
+            }
+        }
+    }
+
+    /// The size of level `d` (relative to the base level).
+    pub(crate) fn level_size(&self, d: usize) -> i32 {
+        self.levels[d].width
+    }
+
+    /// Texel (i, j) of level `d`, which must be inside it.
+    pub(crate) fn texel(&self, d: usize, i: i32, j: i32) -> Vec4 {
+        self.fetch(&self.levels[d], i, j)
+    }
+
     fn minify(&self, s: f32, t: f32, lambda: f32) -> Vec4 {
         let q = self.levels.len() - 1; // relative to the base level
         match self.min {
@@ -345,6 +399,14 @@ impl<'t> Sampler<'t> {
     }
 }
 
+/// The levels a λ reads: one (with LINEAR or NEAREST within it), or two
+/// blended by the fraction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum LevelChoice {
+    One(usize, bool),
+    Two(usize, f32, bool),
+}
+
 /// A coordinate after its wrap mode, `s'`, and scaled to texels, `u = s'·N`.
 #[derive(Clone, Copy)]
 struct Wrapped {
@@ -397,7 +459,7 @@ fn nearest_index(w: Wrapped) -> i32 {
 /// call into libm (5% of a textured frame, measured with perf). Values of
 /// 2^23 and beyond are integers already; NaN gives 0.
 #[inline]
-fn floor(x: f32) -> f32 {
+pub(crate) fn floor(x: f32) -> f32 {
     if x.abs() >= 8_388_608.0 {
         return x;
     }
