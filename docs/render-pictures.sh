@@ -22,6 +22,11 @@ render examples/octant-sphere.toml -o "$out/octant-sphere.png"
 render examples/mappings.toml -o "$out/mappings.png"
 render examples/spot.toml -o "$out/spot.png"
 render examples/duck.toml -o "$out/duck.png"
-for scene in quad_fakesphere cube_t0 floor_nearest floor_linear floor_mipmap floor_mandrill_mipmap wrap_modes sphere_modulate cylinder_wrap; do
+render examples/environment-map.toml -o "$out/environment-map.png"
+render examples/chrome.toml -o "$out/chrome.png"
+render examples/dynamic-cubemap.toml -o "$out/dynamic-cubemap.png"
+render examples/reflection-vs-texture.toml --frame 0 -o "$out/reflection-vs-texture-0.png"
+render examples/reflection-vs-texture.toml --frame 40 -o "$out/reflection-vs-texture-40.png"
+for scene in quad_fakesphere cube_t0 floor_nearest floor_linear floor_mipmap floor_mandrill_mipmap wrap_modes sphere_modulate cylinder_wrap spheremap_env cubemap_reflect; do
   render "examples/reference/$scene.toml" -o "$out/reference-$scene.png"
 done

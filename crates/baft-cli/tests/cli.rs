@@ -376,3 +376,90 @@ fn a_missing_mesh_file_is_named() {
         "{msg}"
     );
 }
+
+/// A scene whose cube map is `cube`, with face images written by `faces`.
+fn cube_case(cube: &str, faces: &[(&str, u32, u32)]) -> Case {
+    let text = format!(
+        "[textures.sky]\ncube = {cube}\n\n[skybox]\ntexture = \"sky\"\n\n[[objects]]\ncube = {{}}\n"
+    );
+    let case = Case::new(&text);
+    for (name, w, h) in faces {
+        image::RgbImage::new(*w, *h).save(case.path(name)).unwrap();
+    }
+    case
+}
+
+const SIX: &str = r#"{ posx = "px.png", negx = "nx.png", posy = "py.png", negy = "ny.png", posz = "pz.png", negz = "nz.png" }"#;
+
+#[test]
+fn cube_faces_of_different_sizes_are_an_error() {
+    let mut faces = vec![
+        ("px.png", 8, 8),
+        ("nx.png", 8, 8),
+        ("py.png", 8, 8),
+        ("ny.png", 4, 4),
+    ];
+    faces.extend([("pz.png", 8, 8), ("nz.png", 8, 8)]);
+    let msg = cube_case(SIX, &faces).fails(&[]);
+    assert!(
+        msg.contains("textures.sky.cube") && msg.contains("one size"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn a_non_square_cube_face_is_an_error() {
+    let mut faces = vec![
+        ("px.png", 8, 4),
+        ("nx.png", 8, 8),
+        ("py.png", 8, 8),
+        ("ny.png", 8, 8),
+    ];
+    faces.extend([("pz.png", 8, 8), ("nz.png", 8, 8)]);
+    let msg = cube_case(SIX, &faces).fails(&[]);
+    assert!(msg.contains("posx") && msg.contains("square"), "{msg}");
+}
+
+#[test]
+fn a_cross_that_is_not_4_by_3_is_an_error() {
+    let msg = cube_case(r#"{ cross = "cross.png" }"#, &[("cross.png", 50, 30)]).fails(&[]);
+    assert!(
+        msg.contains("textures.sky.cube.cross") && msg.contains("4:3"),
+        "{msg}"
+    );
+    let msg = cube_case(r#"{ cross = "cross.png" }"#, &[("cross.png", 30, 50)]).fails(&[]);
+    assert!(msg.contains("3:4"), "{msg}");
+}
+
+#[test]
+fn cubemap_writes_six_faces() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("faces");
+    let o = baft(&[
+        "cubemap",
+        "examples/textbook-cube.toml",
+        "--at",
+        "0,0,-4",
+        "--size",
+        "32",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for face in ["posx", "negx", "posy", "negy", "posz", "negz"] {
+        let img = image::open(out.join(format!("{face}.png")))
+            .unwrap()
+            .to_rgb8();
+        assert_eq!(img.dimensions(), (32, 32));
+    }
+    let o = baft(&[
+        "cubemap",
+        "examples/textbook-cube.toml",
+        "--at",
+        "0,0",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("not a point"));
+}

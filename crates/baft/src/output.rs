@@ -10,6 +10,7 @@ use std::path::Path;
 
 use crate::error::{Error, Result};
 use crate::pipeline::Target;
+use crate::texture::TexImage;
 
 /// The colour buffer as an 8-bit RGB PNG, top row first, no gamma chunks.
 pub fn encode_png(target: &Target) -> Result<Vec<u8>> {
@@ -64,6 +65,31 @@ fn default_permissions() -> std::fs::Permissions {
         .and_then(|f| f.metadata())
         .map(|m| m.permissions())
         .expect("a temporary file can be created")
+}
+
+/// An image's texels as an 8-bit RGB PNG, its row 0 first.
+pub fn encode_png_image(image: &TexImage) -> Result<Vec<u8>> {
+    let rgb: Vec<u8> = image
+        .texels()
+        .iter()
+        .flat_map(|t| [t[0], t[1], t[2]])
+        .collect();
+    let mut bytes = Vec::new();
+    let encoder = image::codecs::png::PngEncoder::new(&mut bytes);
+    image::ImageEncoder::write_image(
+        encoder,
+        &rgb,
+        image.width(),
+        image.height(),
+        image::ExtendedColorType::Rgb8,
+    )
+    .map_err(|e| Error::image("<png>", e.to_string()))?;
+    Ok(bytes)
+}
+
+/// Writes `image` as a PNG (its row 0 first) to `path` atomically.
+pub fn save_png_image(image: &TexImage, path: &Path) -> Result<()> {
+    write_atomic(path, &encode_png_image(image)?)
 }
 
 /// Encodes `target` as PNG and writes it to `path` atomically.

@@ -53,6 +53,16 @@ fn cylinder_wrap() {
     reference("cylinder_wrap");
 }
 
+#[test]
+fn spheremap_env() {
+    reference("spheremap_env");
+}
+
+#[test]
+fn cubemap_reflect() {
+    reference("cubemap_reflect");
+}
+
 /// Exact by design (SCENES.md): every pixel centre lands on a level-3
 /// texel centre, so the image must be identical, not merely close.
 #[test]

@@ -10,10 +10,10 @@
 
 use glam::{Vec3, Vec4};
 
+use super::state::TexGen;
 use super::state::{
     AlphaTest, Blend, BlendFactor, CompareFunc, DepthState, DrawState, TexEnv, TexEnvMode,
 };
-use super::state::TexGen;
 use super::vertex::{Layout, generate};
 use crate::light::{Lighting, Shade};
 use crate::texture::{CubeSampler, Format, MagFilter, MinFilter, Sampler, TextureKind};
@@ -62,7 +62,12 @@ impl Unit<'_> {
         match &self.lookup {
             Lookup::TwoD(sampler) => {
                 let st = c.map(|v| (v.x / v.w, v.y / v.w));
-                sampler.lod(st[1].0 - st[0].0, st[1].1 - st[0].1, st[2].0 - st[0].0, st[2].1 - st[0].1)
+                sampler.lod(
+                    st[1].0 - st[0].0,
+                    st[1].1 - st[0].1,
+                    st[2].0 - st[0].0,
+                    st[2].1 - st[0].1,
+                )
             }
             Lookup::Cube(sampler) => sampler.lod(&c.map(Vec4::truncate)),
         }

@@ -176,7 +176,11 @@ impl<'s> VertexStage<'s> {
         let eye = s.modelview * v.position;
         let normal = || {
             let n = self.normals * v.normal;
-            if s.normalize { n.normalize_or_zero() } else { n }
+            if s.normalize {
+                n.normalize_or_zero()
+            } else {
+                n
+            }
         };
         let n = normal();
         if let Some(at) = layout.normal_eye {
@@ -200,7 +204,11 @@ impl<'s> VertexStage<'s> {
         for (k, unit) in s.textures.iter().enumerate().take(layout.units) {
             let tc = generate(&unit.texgen, v.texcoords[k], v.position, eye, n, false);
             // With texgen finished per fragment, the matrix is applied there.
-            let tc = if unit.texgen.fragment_modes() { tc } else { unit.matrix * tc };
+            let tc = if unit.texgen.fragment_modes() {
+                tc
+            } else {
+                unit.matrix * tc
+            };
             put(layout.tex[k], tc, 4);
         }
         ClipVertex {
@@ -343,18 +351,50 @@ mod tests {
     fn reflection_and_normal_maps_and_planes() {
         let n = Vec3::new(0.0, 1.0, 1.0).normalize();
         let eye = Vec4::new(0.0, 0.0, -2.0, 1.0);
-        let r = generate(&TexGen::all(TexGenMode::ReflectionMap), Vec4::W, Vec4::W, eye, n, false);
+        let r = generate(
+            &TexGen::all(TexGenMode::ReflectionMap),
+            Vec4::W,
+            Vec4::W,
+            eye,
+            n,
+            false,
+        );
         assert!(r.truncate().abs_diff_eq(Vec3::Y, 1e-6), "{r}");
         assert_eq!(r.w, 1.0, "q is left alone");
-        let m = generate(&TexGen::all(TexGenMode::NormalMap), Vec4::W, Vec4::W, eye, n, false);
+        let m = generate(
+            &TexGen::all(TexGenMode::NormalMap),
+            Vec4::W,
+            Vec4::W,
+            eye,
+            n,
+            false,
+        );
         assert!(m.truncate().abs_diff_eq(n, 1e-6));
         let lin = TexGen::all(TexGenMode::ObjectLinear);
-        let o = generate(&lin, Vec4::ZERO, Vec4::new(3.0, 4.0, 5.0, 1.0), eye, n, false);
-        assert_eq!(o, Vec4::new(3.0, 4.0, 0.0, 0.0), "GL's default planes: s = x, t = y, r = 0");
+        let o = generate(
+            &lin,
+            Vec4::ZERO,
+            Vec4::new(3.0, 4.0, 5.0, 1.0),
+            eye,
+            n,
+            false,
+        );
+        assert_eq!(
+            o,
+            Vec4::new(3.0, 4.0, 0.0, 0.0),
+            "GL's default planes: s = x, t = y, r = 0"
+        );
         // Per-fragment modes are skipped per vertex and done per fragment.
-        let pf = TexGen { per_fragment: true, ..TexGen::all(TexGenMode::ReflectionMap) };
+        let pf = TexGen {
+            per_fragment: true,
+            ..TexGen::all(TexGenMode::ReflectionMap)
+        };
         assert_eq!(generate(&pf, Vec4::W, Vec4::W, eye, n, false), Vec4::W);
-        assert!(generate(&pf, Vec4::W, Vec4::W, eye, n, true).truncate().abs_diff_eq(Vec3::Y, 1e-6));
+        assert!(
+            generate(&pf, Vec4::W, Vec4::W, eye, n, true)
+                .truncate()
+                .abs_diff_eq(Vec3::Y, 1e-6)
+        );
     }
 
     fn triangles(p: Primitive, n: usize) -> Vec<([usize; 3], usize)> {

@@ -276,7 +276,7 @@ pub struct Unit {
 #[serde(untagged)]
 pub enum TexGen {
     Mode(String),
-    Table(TexGenTable),
+    Table(Box<TexGenTable>),
 }
 
 #[derive(Debug, Deserialize)]

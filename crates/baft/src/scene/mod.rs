@@ -315,7 +315,10 @@ impl Scene {
         let mut frame = Frame::new(width, height)?;
         let view = View {
             projection: self.projection(width, height)?,
-            view: finite(compose(&self.camera.view, options.frame)?, "the camera's view")?,
+            view: finite(
+                compose(&self.camera.view, options.frame)?,
+                "the camera's view",
+            )?,
             near_far: self.near_far(),
             width,
             height,
@@ -348,7 +351,15 @@ impl Scene {
         frame: f64,
         renderer: &Renderer,
     ) -> Result<[TexImage; 6]> {
-        self.render_cube_with(at, size, (near, far), hide, frame, renderer, &HashMap::new())
+        self.render_cube_with(
+            at,
+            size,
+            (near, far),
+            hide,
+            frame,
+            renderer,
+            &HashMap::new(),
+        )
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -376,7 +387,11 @@ impl Scene {
             // camera's up reversed so the image is stored top row first.
             let (forward, up) = (CUBE_SPACE * forward, -(CUBE_SPACE * up));
             let eye = at.as_dvec3();
-            let view = transform::look_at(eye.into(), (eye + forward.as_dvec3()).into(), up.as_dvec3().into())?;
+            let view = transform::look_at(
+                eye.into(),
+                (eye + forward.as_dvec3()).into(),
+                up.as_dvec3().into(),
+            )?;
             let mut target = Target::new(size, size)?;
             target.clear_color(self.background);
             target.clear_depth(1.0);
@@ -399,11 +414,23 @@ impl Scene {
 
     /// Renders every cube map the scene renders from itself, in order (a
     /// later map may show an earlier one; an earlier shows none).
-    fn dynamic_maps(&self, frame: f64, renderer: &Renderer) -> Result<HashMap<String, Arc<Texture>>> {
+    fn dynamic_maps(
+        &self,
+        frame: f64,
+        renderer: &Renderer,
+    ) -> Result<HashMap<String, Arc<Texture>>> {
         let mut maps = HashMap::new();
         for t in &self.dynamic {
             let Some(d) = &t.dynamic else { continue };
-            let faces = self.render_cube_with(d.at, d.size, (d.near, d.far), &d.hide, frame, renderer, &maps)?;
+            let faces = self.render_cube_with(
+                d.at,
+                d.size,
+                (d.near, d.far),
+                &d.hide,
+                frame,
+                renderer,
+                &maps,
+            )?;
             let mut texture = Texture::cube(t.texture.format(), faces)?;
             if let Some((angle, size)) = d.blur {
                 texture = crate::texture::cubemap::blurred(&texture, angle, size)?;
@@ -417,10 +444,24 @@ impl Scene {
     }
 
     /// Draws the skybox and every object not hidden, as `v` sees them.
-    fn draw_view(&self, frame: &mut Frame, v: &View<'_>, dynamic: &HashMap<String, Arc<Texture>>) -> Result<()> {
+    fn draw_view(
+        &self,
+        frame: &mut Frame,
+        v: &View<'_>,
+        dynamic: &HashMap<String, Arc<Texture>>,
+    ) -> Result<()> {
         let (width, height, f, view) = (v.width, v.height, v.frame, v.view);
         if let Some(sky) = &self.skybox
-            && let Some(unit) = self.unit(sky, TexEnv { mode: TexEnvMode::Replace, ..TexEnv::default() }, &UnitSetup::default(), v, dynamic)?
+            && let Some(unit) = self.unit(
+                sky,
+                TexEnv {
+                    mode: TexEnvMode::Replace,
+                    ..TexEnv::default()
+                },
+                &UnitSetup::default(),
+                v,
+                dynamic,
+            )?
         {
             draw_skybox(frame, unit, v);
         }

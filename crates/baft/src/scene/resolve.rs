@@ -163,7 +163,10 @@ impl Resolver<'_> {
                 let at = root.key("skybox").key("texture");
                 let t = self.texture_ref(&at, &sky.texture)?;
                 if t.texture.kind() != crate::texture::TextureKind::Cube {
-                    return Err(self.err(&at, format!("the skybox needs a cube map, and `{}` is 2-D", t.name)));
+                    return Err(self.err(
+                        &at,
+                        format!("the skybox needs a cube map, and `{}` is 2-D", t.name),
+                    ));
                 }
                 Some(t)
             }
@@ -175,8 +178,17 @@ impl Resolver<'_> {
                 for (i, hidden) in d.hide.iter().enumerate() {
                     if !names.contains(&hidden.as_str()) {
                         return Err(self.err(
-                            &root.key("textures").key(name).key("cube").key("render").key("hide").index(i),
-                            format!("no object named `{hidden}` to hide (named: {})", names.join(", ")),
+                            &root
+                                .key("textures")
+                                .key(name)
+                                .key("cube")
+                                .key("render")
+                                .key("hide")
+                                .index(i),
+                            format!(
+                                "no object named `{hidden}` to hide (named: {})",
+                                names.join(", ")
+                            ),
                         ));
                     }
                 }
@@ -200,7 +212,13 @@ impl Resolver<'_> {
     /// A texgen as the scene gives it, and the space of its vectors.
     fn texgen(&self, spec: &f::TexGen, at: &KeyPath) -> Result<UnitSetup> {
         let mode = |key: &KeyPath, name: &str| {
-            self.named(key, name, TexGenMode::parse, TexGenMode::NAMES, "texgen mode")
+            self.named(
+                key,
+                name,
+                TexGenMode::parse,
+                TexGenMode::NAMES,
+                "texgen mode",
+            )
         };
         let table = match spec {
             f::TexGen::Mode(name) => {
@@ -215,7 +233,10 @@ impl Resolver<'_> {
         let each = [&table.s, &table.t, &table.r, &table.q];
         match (&table.mode, each.iter().any(|m| m.is_some())) {
             (Some(_), true) => {
-                return Err(self.err(at, "give `mode` for all coordinates, or `s`, `t`, `r`, `q`, not both"));
+                return Err(self.err(
+                    at,
+                    "give `mode` for all coordinates, or `s`, `t`, `r`, `q`, not both",
+                ));
             }
             (None, false) => return Err(self.err(at, "a texgen needs a `mode`")),
             (Some(name), false) => texgen = TexGen::all(mode(&at.key("mode"), name)?),
@@ -231,7 +252,10 @@ impl Resolver<'_> {
                     if !allowed {
                         return Err(self.err(
                             &at.key(key),
-                            format!("{} does not apply to the {key} coordinate (GL 1.5 §2.11.4)", m.name()),
+                            format!(
+                                "{} does not apply to the {key} coordinate (GL 1.5 §2.11.4)",
+                                m.name()
+                            ),
                         ));
                     }
                     texgen.modes[k] = Some(m);
@@ -239,7 +263,11 @@ impl Resolver<'_> {
             }
         }
         if let Some(p) = &table.planes {
-            for (k, (key, plane)) in ["s", "t", "r", "q"].iter().zip([p.s, p.t, p.r, p.q]).enumerate() {
+            for (k, (key, plane)) in ["s", "t", "r", "q"]
+                .iter()
+                .zip([p.s, p.t, p.r, p.q])
+                .enumerate()
+            {
                 if let Some(v) = plane {
                     let pat = at.key("planes").key(key);
                     let mut c = [0.0f32; 4];
@@ -751,11 +779,17 @@ impl Resolver<'_> {
         let sources = [t.file.is_some(), t.procedural.is_some(), t.cube.is_some()];
         match sources.iter().filter(|s| **s).count() {
             0 => {
-                return Err(self.err(at, "a texture needs a `file`, a `procedural` or a `cube` source"));
+                return Err(self.err(
+                    at,
+                    "a texture needs a `file`, a `procedural` or a `cube` source",
+                ));
             }
             1 => {}
             _ => {
-                return Err(self.err(at, "a texture has one source: `file`, `procedural` or `cube`"));
+                return Err(self.err(
+                    at,
+                    "a texture has one source: `file`, `procedural` or `cube`",
+                ));
             }
         }
         if let Some(cube) = &t.cube {
@@ -894,7 +928,10 @@ impl Resolver<'_> {
             ));
         }
         if t.size.is_some() {
-            return Err(self.err(&at.key("size"), "`size` applies to procedural textures only"));
+            return Err(self.err(
+                &at.key("size"),
+                "`size` applies to procedural textures only",
+            ));
         }
         if let Some(f::Mipmaps::Files(_)) = &t.mipmaps {
             return Err(self.err(&at.key("mipmaps"), "mip level files apply to 2-D textures"));
@@ -903,7 +940,10 @@ impl Resolver<'_> {
         let load_top_down = |key: KeyPath, file: &str| -> Result<(TexImage, Format)> {
             let path = self.dir.join(file);
             load_image(&path, RowOrder::TopDown).map_err(|e| {
-                self.err(&key, format!("cannot load image {}: {}", path.display(), image_reason(&e)))
+                self.err(
+                    &key,
+                    format!("cannot load image {}: {}", path.display(), image_reason(&e)),
+                )
             })
         };
         let mut dynamic = None;
@@ -913,7 +953,10 @@ impl Resolver<'_> {
             for (face, file) in crate::texture::CubeFace::ALL.iter().zip(files) {
                 let key = cat.key(face.name());
                 let Some(file) = file else {
-                    return Err(self.err(&cat, format!("the cube map's `{}` face is missing", face.name())));
+                    return Err(self.err(
+                        &cat,
+                        format!("the cube map's `{}` face is missing", face.name()),
+                    ));
                 };
                 let (image, f) = load_top_down(key, file)?;
                 format = f;
@@ -938,7 +981,10 @@ impl Resolver<'_> {
                 blur: None,
             });
             let black = || TexImage::filled(size, size, [0, 0, 0, 255]).expect("a valid size");
-            ([black(), black(), black(), black(), black(), black()], Format::Rgb)
+            (
+                [black(), black(), black(), black(), black(), black()],
+                Format::Rgb,
+            )
         } else {
             let (key, file, layout) = match (&c.cross, &c.strip) {
                 (Some(f), _) => (cat.key("cross"), f, None),
@@ -951,14 +997,22 @@ impl Resolver<'_> {
             } else {
                 Layout::VerticalCross
             });
-            let faces = cubemap::split(&image, layout).map_err(|e| self.err(&key, e.to_string()))?;
+            let faces =
+                cubemap::split(&image, layout).map_err(|e| self.err(&key, e.to_string()))?;
             (faces, format)
         };
         let format = match &t.format {
             None => natural,
-            Some(name) => self.named(&at.key("format"), name, Format::parse, Format::NAMES, "texture format")?,
+            Some(name) => self.named(
+                &at.key("format"),
+                name,
+                Format::parse,
+                Format::NAMES,
+                "texture format",
+            )?,
         };
-        let mut texture = Texture::cube(format, faces).map_err(|e| self.err(&cat, e.to_string()))?;
+        let mut texture =
+            Texture::cube(format, faces).map_err(|e| self.err(&cat, e.to_string()))?;
         let mut sampler = self.sampler(t, at)?;
         // REPEAT makes no sense on a cube face: unless told, clamp to the edge.
         if t.wrap.is_none() && t.wrap_s.is_none() {
@@ -970,7 +1024,8 @@ impl Resolver<'_> {
         if let Some(angle) = t.blur {
             let angle = self.f32(&at.key("blur"), angle)?;
             let size = t.blur_size.unwrap_or(32);
-            texture = cubemap::blurred(&texture, angle, size).map_err(|e| self.err(&at.key("blur"), e.to_string()))?;
+            texture = cubemap::blurred(&texture, angle, size)
+                .map_err(|e| self.err(&at.key("blur"), e.to_string()))?;
         }
         let wants_mipmaps = match &t.mipmaps {
             None => sampler.min_filter.uses_mipmaps(),
@@ -1254,14 +1309,24 @@ impl Resolver<'_> {
             if i + 2 > crate::pipeline::MAX_TEXTURE_UNITS {
                 return Err(self.err(
                     &uat,
-                    format!("an object has at most {} texture units", crate::pipeline::MAX_TEXTURE_UNITS),
+                    format!(
+                        "an object has at most {} texture units",
+                        crate::pipeline::MAX_TEXTURE_UNITS
+                    ),
                 ));
             }
             let mut env = TexEnv::default();
             if let Some(name) = &u.env {
-                env.mode = self.named(&uat.key("env"), name, TexEnvMode::parse, TexEnvMode::NAMES, "texture environment")?;
+                env.mode = self.named(
+                    &uat.key("env"),
+                    name,
+                    TexEnvMode::parse,
+                    TexEnvMode::NAMES,
+                    "texture environment",
+                )?;
             }
-            env.color = self.opt_unit_color(&uat.key("env_color"), u.env_color.as_ref(), Vec4::ZERO)?;
+            env.color =
+                self.opt_unit_color(&uat.key("env_color"), u.env_color.as_ref(), Vec4::ZERO)?;
             units.push(super::ExtraUnit {
                 texture: self.texture_ref(&uat.key("texture"), &u.texture)?,
                 env,
@@ -1815,7 +1880,9 @@ fn material_of(m: &MeshMaterial) -> Material {
 /// Why an image did not load, without repeating its path.
 fn image_reason(e: &Error) -> String {
     match e {
-        Error::Io { source, .. } if source.kind() == std::io::ErrorKind::NotFound => "no such file".to_string(),
+        Error::Io { source, .. } if source.kind() == std::io::ErrorKind::NotFound => {
+            "no such file".to_string()
+        }
         Error::Io { source, .. } => source.to_string(),
         Error::Image { message, .. } => message.clone(),
         other => other.to_string(),

@@ -52,15 +52,24 @@ named_enum! {
 pub fn select(r: Vec3) -> Option<(usize, f32, f32)> {
     let a = r.abs();
     let (face, sc, tc, ma) = if a.x >= a.y && a.x >= a.z {
-        if r.x >= 0.0 { (0, -r.z, -r.y, a.x) } else { (1, r.z, -r.y, a.x) }
+        if r.x >= 0.0 {
+            (0, -r.z, -r.y, a.x)
+        } else {
+            (1, r.z, -r.y, a.x)
+        }
     } else if a.y >= a.z {
-        if r.y >= 0.0 { (2, r.x, r.z, a.y) } else { (3, r.x, -r.z, a.y) }
+        if r.y >= 0.0 {
+            (2, r.x, r.z, a.y)
+        } else {
+            (3, r.x, -r.z, a.y)
+        }
     } else if r.z >= 0.0 {
         (4, r.x, -r.y, a.z)
     } else {
         (5, -r.x, -r.y, a.z)
     };
-    if !(ma > 0.0) {
+    // Zero, or NaN, has no face.
+    if ma.is_nan() || ma <= 0.0 {
         return None;
     }
     Some((face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0)))
@@ -104,7 +113,12 @@ pub struct CubeSampler<'t> {
 
 impl<'t> CubeSampler<'t> {
     /// `None` if any face is incomplete for these parameters.
-    pub fn new(texture: &'t Texture, params: &SamplerParams, unit_bias: f32, seamless: bool) -> Option<Self> {
+    pub fn new(
+        texture: &'t Texture,
+        params: &SamplerParams,
+        unit_bias: f32,
+        seamless: bool,
+    ) -> Option<Self> {
         let faces = (0..6)
             .map(|k| Sampler::for_levels(texture.face(k), params, unit_bias))
             .collect::<Option<Vec<_>>>()?;
@@ -114,7 +128,9 @@ impl<'t> CubeSampler<'t> {
     /// λ for a quad whose pixels look up `dirs` (top-left, top-right,
     /// bottom-left, bottom-right), measured on the first pixel's face.
     pub fn lod(&self, dirs: &[Vec3; 4]) -> f32 {
-        let Some((face, ..)) = select(dirs[0]) else { return 0.0 };
+        let Some((face, ..)) = select(dirs[0]) else {
+            return 0.0;
+        };
         let st = dirs.map(|d| on_face(face, d));
         self.faces[face].lod(
             st[1].0 - st[0].0,
@@ -126,7 +142,9 @@ impl<'t> CubeSampler<'t> {
 
     /// The filtered value in direction `r` at level of detail `lambda`.
     pub fn sample(&self, r: Vec3, lambda: f32) -> Vec4 {
-        let Some((face, s, t)) = select(r) else { return Vec4::ZERO };
+        let Some((face, s, t)) = select(r) else {
+            return Vec4::ZERO;
+        };
         let sampler = &self.faces[face];
         if !self.seamless {
             return sampler.sample(s, t, lambda);
@@ -170,7 +188,12 @@ impl<'t> CubeSampler<'t> {
             let j2 = (floor(t2 * m as f32) as i32).clamp(0, m - 1);
             self.faces[other].texel(d, i2, j2)
         };
-        let (t00, t10, t01, t11) = (tap(i0, j0), tap(i0 + 1, j0), tap(i0, j0 + 1), tap(i0 + 1, j0 + 1));
+        let (t00, t10, t01, t11) = (
+            tap(i0, j0),
+            tap(i0 + 1, j0),
+            tap(i0, j0 + 1),
+            tap(i0 + 1, j0 + 1),
+        );
         let bottom = t00 + (t10 - t00) * a;
         let top = t01 + (t11 - t01) * a;
         bottom + (top - bottom) * b
@@ -215,7 +238,11 @@ pub fn split(image: &TexImage, layout: Layout) -> Result<[TexImage; 6]> {
         let mut texels = Vec::with_capacity((n * n) as usize);
         for y in 0..n {
             for x in 0..n {
-                let (sx, sy) = if turned { (n - 1 - x, n - 1 - y) } else { (x, y) };
+                let (sx, sy) = if turned {
+                    (n - 1 - x, n - 1 - y)
+                } else {
+                    (x, y)
+                };
                 texels.push(image.texel(row * n + sy, col * n + sx));
             }
         }
@@ -223,10 +250,38 @@ pub fn split(image: &TexImage, layout: Layout) -> Result<[TexImage; 6]> {
     };
     // Cells (column, row, turned by 180°) of +X, −X, +Y, −Y, +Z, −Z.
     let cells: [(u32, u32, bool); 6] = match layout {
-        Layout::HorizontalCross => [(2, 1, false), (0, 1, false), (1, 0, false), (1, 2, false), (1, 1, false), (3, 1, false)],
-        Layout::VerticalCross => [(2, 1, false), (0, 1, false), (1, 0, false), (1, 2, false), (1, 1, false), (1, 3, true)],
-        Layout::Strip if cols == 6 => [(0, 0, false), (1, 0, false), (2, 0, false), (3, 0, false), (4, 0, false), (5, 0, false)],
-        Layout::Strip => [(0, 0, false), (0, 1, false), (0, 2, false), (0, 3, false), (0, 4, false), (0, 5, false)],
+        Layout::HorizontalCross => [
+            (2, 1, false),
+            (0, 1, false),
+            (1, 0, false),
+            (1, 2, false),
+            (1, 1, false),
+            (3, 1, false),
+        ],
+        Layout::VerticalCross => [
+            (2, 1, false),
+            (0, 1, false),
+            (1, 0, false),
+            (1, 2, false),
+            (1, 1, false),
+            (1, 3, true),
+        ],
+        Layout::Strip if cols == 6 => [
+            (0, 0, false),
+            (1, 0, false),
+            (2, 0, false),
+            (3, 0, false),
+            (4, 0, false),
+            (5, 0, false),
+        ],
+        Layout::Strip => [
+            (0, 0, false),
+            (0, 1, false),
+            (0, 2, false),
+            (0, 3, false),
+            (0, 4, false),
+            (0, 5, false),
+        ],
     };
     Ok(cells.map(|(c, r, turned)| cell(c, r, turned)))
 }
@@ -249,7 +304,10 @@ pub fn blurred(texture: &Texture, angle_degrees: f32, size: u32) -> Result<Textu
     }
     let source = texture.clone().with_box_mipmaps();
     let chain = source.face(0);
-    let level = chain.iter().position(|l| l.width() <= 32).unwrap_or(chain.len() - 1);
+    let level = chain
+        .iter()
+        .position(|l| l.width() <= 32)
+        .unwrap_or(chain.len() - 1);
     // (unit direction, colour, solid angle) of every source texel.
     let mut samples: Vec<(Vec3, Vec4, f32)> = Vec::new();
     for face in 0..6 {
@@ -284,14 +342,21 @@ pub fn blurred(texture: &Texture, angle_degrees: f32, size: u32) -> Result<Textu
                         weight += w;
                     }
                 }
-                let v = if weight > 0.0 { sum / weight } else { Vec4::ZERO };
+                let v = if weight > 0.0 {
+                    sum / weight
+                } else {
+                    Vec4::ZERO
+                };
                 let v = (v * 255.0 + Vec4::splat(0.5)).clamp(Vec4::ZERO, Vec4::splat(255.0));
                 [v.x as u8, v.y as u8, v.z as u8, v.w as u8]
             })
             .collect();
         TexImage::new(size, size, texels).expect("a valid face size")
     };
-    Texture::cube(texture.format(), [face(0), face(1), face(2), face(3), face(4), face(5)])
+    Texture::cube(
+        texture.format(),
+        [face(0), face(1), face(2), face(3), face(4), face(5)],
+    )
 }
 
 #[cfg(test)]
@@ -304,24 +369,65 @@ mod tests {
     fn face_selection_follows_table_3_20() {
         // (direction, face, s, t) at the centre and a point towards each edge.
         let rows: [(Vec3, usize, f32, f32); 6] = [
-            (Vec3::new(1.0, 0.5, 0.25), 0, 0.5 * (-0.25 + 1.0), 0.5 * (-0.5 + 1.0)),
-            (Vec3::new(-1.0, 0.5, 0.25), 1, 0.5 * (0.25 + 1.0), 0.5 * (-0.5 + 1.0)),
-            (Vec3::new(0.25, 1.0, 0.5), 2, 0.5 * (0.25 + 1.0), 0.5 * (0.5 + 1.0)),
-            (Vec3::new(0.25, -1.0, 0.5), 3, 0.5 * (0.25 + 1.0), 0.5 * (-0.5 + 1.0)),
-            (Vec3::new(0.25, 0.5, 1.0), 4, 0.5 * (0.25 + 1.0), 0.5 * (-0.5 + 1.0)),
-            (Vec3::new(0.25, 0.5, -1.0), 5, 0.5 * (-0.25 + 1.0), 0.5 * (-0.5 + 1.0)),
+            (
+                Vec3::new(1.0, 0.5, 0.25),
+                0,
+                0.5 * (-0.25 + 1.0),
+                0.5 * (-0.5 + 1.0),
+            ),
+            (
+                Vec3::new(-1.0, 0.5, 0.25),
+                1,
+                0.5 * (0.25 + 1.0),
+                0.5 * (-0.5 + 1.0),
+            ),
+            (
+                Vec3::new(0.25, 1.0, 0.5),
+                2,
+                0.5 * (0.25 + 1.0),
+                0.5 * (0.5 + 1.0),
+            ),
+            (
+                Vec3::new(0.25, -1.0, 0.5),
+                3,
+                0.5 * (0.25 + 1.0),
+                0.5 * (-0.5 + 1.0),
+            ),
+            (
+                Vec3::new(0.25, 0.5, 1.0),
+                4,
+                0.5 * (0.25 + 1.0),
+                0.5 * (-0.5 + 1.0),
+            ),
+            (
+                Vec3::new(0.25, 0.5, -1.0),
+                5,
+                0.5 * (-0.25 + 1.0),
+                0.5 * (-0.5 + 1.0),
+            ),
         ];
         for (r, face, s, t) in rows {
             let (f, ss, tt) = select(r * 3.0).unwrap();
             assert_eq!(f, face, "{r}");
-            assert!((ss - s).abs() < 1e-6 && (tt - t).abs() < 1e-6, "{r}: {ss}, {tt}");
+            assert!(
+                (ss - s).abs() < 1e-6 && (tt - t).abs() < 1e-6,
+                "{r}: {ss}, {tt}"
+            );
             // The face centre is (½, ½); the inverse gives the direction back.
             let axis = direction(face, 0.0, 0.0);
             assert_eq!(select(axis), Some((face, 0.5, 0.5)));
-            for (sc, tc) in [(0.99, 0.0), (-0.99, 0.0), (0.0, 0.99), (0.0, -0.99), (0.9, -0.9)] {
+            for (sc, tc) in [
+                (0.99, 0.0),
+                (-0.99, 0.0),
+                (0.0, 0.99),
+                (0.0, -0.99),
+                (0.9, -0.9),
+            ] {
                 let (f2, s2, t2) = select(direction(face, sc, tc)).unwrap();
                 assert_eq!(f2, face, "near the edge ({sc}, {tc}) stays on the face");
-                assert!((s2 - 0.5 * (sc + 1.0)).abs() < 1e-6 && (t2 - 0.5 * (tc + 1.0)).abs() < 1e-6);
+                assert!(
+                    (s2 - 0.5 * (sc + 1.0)).abs() < 1e-6 && (t2 - 0.5 * (tc + 1.0)).abs() < 1e-6
+                );
             }
         }
         assert_eq!(select(Vec3::ZERO), None);
@@ -329,7 +435,14 @@ mod tests {
     }
 
     fn solid_faces() -> Texture {
-        let colours = [[255, 0, 0], [0, 255, 255], [0, 255, 0], [255, 0, 255], [0, 0, 255], [255, 255, 0]];
+        let colours = [
+            [255, 0, 0],
+            [0, 255, 255],
+            [0, 255, 0],
+            [255, 0, 255],
+            [0, 0, 255],
+            [255, 255, 0],
+        ];
         let faces = colours.map(|[r, g, b]| TexImage::filled(4, 4, [r, g, b, 255]).unwrap());
         Texture::cube(Format::Rgb, faces).unwrap()
     }
@@ -346,7 +459,10 @@ mod tests {
         };
         for seamless in [false, true] {
             let smp = CubeSampler::new(&tex, &p, 0.0, seamless).unwrap();
-            for (face, expect) in [(0, Vec4::new(1.0, 0.0, 0.0, 1.0)), (4, Vec4::new(0.0, 0.0, 1.0, 1.0))] {
+            for (face, expect) in [
+                (0, Vec4::new(1.0, 0.0, 0.0, 1.0)),
+                (4, Vec4::new(0.0, 0.0, 1.0, 1.0)),
+            ] {
                 let got = smp.sample(direction(face, 0.1, -0.2) * 7.0, 0.0);
                 assert!(got.abs_diff_eq(expect, 1e-6), "{face}: {got}");
             }
@@ -365,9 +481,13 @@ mod tests {
         };
         // Right at the +X/+Z edge: +X is red, +Z blue.
         let r = Vec3::new(1.0, 0.0, 0.999);
-        let plain = CubeSampler::new(&tex, &p, 0.0, false).unwrap().sample(r, 0.0);
+        let plain = CubeSampler::new(&tex, &p, 0.0, false)
+            .unwrap()
+            .sample(r, 0.0);
         assert_eq!(plain, Vec4::new(1.0, 0.0, 0.0, 1.0));
-        let seamless = CubeSampler::new(&tex, &p, 0.0, true).unwrap().sample(r, 0.0);
+        let seamless = CubeSampler::new(&tex, &p, 0.0, true)
+            .unwrap()
+            .sample(r, 0.0);
         assert!(seamless.x > 0.4 && seamless.z > 0.4, "{seamless}");
     }
 
@@ -378,38 +498,67 @@ mod tests {
             8,
             6,
             (0..6u32)
-                .flat_map(|y| (0..8u32).map(move |x| [(x / 2) as u8, (y / 2) as u8, (x % 2 + 2 * (y % 2)) as u8, 255]))
+                .flat_map(|y| {
+                    (0..8u32).map(move |x| {
+                        [
+                            (x / 2) as u8,
+                            (y / 2) as u8,
+                            (x % 2 + 2 * (y % 2)) as u8,
+                            255,
+                        ]
+                    })
+                })
                 .collect(),
         )
         .unwrap();
         let faces = split(&cross, Layout::HorizontalCross).unwrap();
         let cell = |f: &TexImage| (f.texel(0, 0)[0], f.texel(0, 0)[1]);
-        assert_eq!(faces.each_ref().map(cell), [(2, 1), (0, 1), (1, 0), (1, 2), (1, 1), (3, 1)]);
+        assert_eq!(
+            faces.each_ref().map(cell),
+            [(2, 1), (0, 1), (1, 0), (1, 2), (1, 1), (3, 1)]
+        );
         assert!(split(&cross, Layout::VerticalCross).is_err());
         let bad = TexImage::filled(9, 6, [0; 4]).unwrap();
-        let err = split(&bad, Layout::HorizontalCross).unwrap_err().to_string();
+        let err = split(&bad, Layout::HorizontalCross)
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("4:3"), "{err}");
         // Vertical: −Z at the bottom is turned by 180°.
         let vertical = TexImage::new(
             6,
             8,
             (0..8u32)
-                .flat_map(|y| (0..6u32).map(move |x| [(x / 2) as u8, (y / 2) as u8, (x % 2 + 2 * (y % 2)) as u8, 255]))
+                .flat_map(|y| {
+                    (0..6u32).map(move |x| {
+                        [
+                            (x / 2) as u8,
+                            (y / 2) as u8,
+                            (x % 2 + 2 * (y % 2)) as u8,
+                            255,
+                        ]
+                    })
+                })
                 .collect(),
         )
         .unwrap();
         let faces = split(&vertical, Layout::VerticalCross).unwrap();
         assert_eq!(cell(&faces[5]), (1, 3));
-        assert_eq!(faces[5].texel(0, 0)[2], 3, "turned: its first texel is the cell's last");
+        assert_eq!(
+            faces[5].texel(0, 0)[2],
+            3,
+            "turned: its first texel is the cell's last"
+        );
     }
 
     #[test]
     fn faces_must_be_square_and_equal() {
         let sq = |n| TexImage::filled(n, n, [0; 4]).unwrap();
-        let err = Texture::cube(Format::Rgb, [sq(4), sq(4), sq(4), sq(2), sq(4), sq(4)]).unwrap_err();
+        let err =
+            Texture::cube(Format::Rgb, [sq(4), sq(4), sq(4), sq(2), sq(4), sq(4)]).unwrap_err();
         assert!(err.to_string().contains("one size"), "{err}");
         let rect = TexImage::filled(4, 2, [0; 4]).unwrap();
-        let err = Texture::cube(Format::Rgb, [rect, sq(4), sq(4), sq(4), sq(4), sq(4)]).unwrap_err();
+        let err =
+            Texture::cube(Format::Rgb, [rect, sq(4), sq(4), sq(4), sq(4), sq(4)]).unwrap_err();
         assert!(err.to_string().contains("square"), "{err}");
     }
 
@@ -417,6 +566,9 @@ mod tests {
     fn blurring_averages_neighbouring_faces() {
         let blurred = blurred(&solid_faces(), 60.0, 4).unwrap();
         let centre = blurred.face(0)[0].texel(1, 1);
-        assert!(centre[0] > 128 && centre[2] > 10, "mostly red, some blue: {centre:?}");
+        assert!(
+            centre[0] > 128 && centre[2] > 10,
+            "mostly red, some blue: {centre:?}"
+        );
     }
 }

@@ -15,8 +15,8 @@ pub mod mipmap;
 pub mod procedural;
 pub mod sampler;
 
-pub use self::image::{Format, RowOrder, TexImage, load_image};
 pub use self::cubemap::{CubeFace, CubeSampler};
+pub use self::image::{Format, RowOrder, TexImage, load_image};
 pub use self::sampler::{MagFilter, MinFilter, Sampler, SamplerParams, Wrap};
 
 use crate::error::{Error, Result};
@@ -88,7 +88,10 @@ impl Texture {
         Ok(Texture {
             format,
             kind: TextureKind::Cube,
-            faces: faces.into_iter().map(|f| vec![f.converted(format)]).collect(),
+            faces: faces
+                .into_iter()
+                .map(|f| vec![f.converted(format)])
+                .collect(),
         })
     }
 
@@ -133,7 +136,9 @@ impl Texture {
 /// Checks that each level is half the size of the one before.
 fn check_chain(levels: &[TexImage]) -> Result<()> {
     let Some(first) = levels.first() else {
-        return Err(Error::Parameter("a texture needs at least one level".into()));
+        return Err(Error::Parameter(
+            "a texture needs at least one level".into(),
+        ));
     };
     let (mut w, mut h) = (first.width(), first.height());
     for (k, level) in levels.iter().enumerate().skip(1) {

@@ -282,20 +282,27 @@ impl<'t> Sampler<'t> {
             if minifying {
                 matches!(
                     self.min,
-                    MinFilter::Linear | MinFilter::LinearMipmapNearest | MinFilter::LinearMipmapLinear
+                    MinFilter::Linear
+                        | MinFilter::LinearMipmapNearest
+                        | MinFilter::LinearMipmapLinear
                 )
             } else {
                 self.mag == MagFilter::Linear
             }
         };
-        if !(lambda > self.c) {
+        // As in `sample`: NaN λ magnifies.
+        if lambda.is_nan() || lambda <= self.c {
             return LevelChoice::One(0, linear(false));
         }
         let lin = linear(true);
         match self.min {
             MinFilter::Nearest | MinFilter::Linear => LevelChoice::One(0, lin),
             MinFilter::NearestMipmapNearest | MinFilter::LinearMipmapNearest => {
-                let d = if lambda <= 0.5 { 0 } else { ((lambda + 0.5).ceil() as usize - 1).min(q) };
+                let d = if lambda <= 0.5 {
+                    0
+                } else {
+                    ((lambda + 0.5).ceil() as usize - 1).min(q)
+                };
                 LevelChoice::One(d, lin)
             }
             MinFilter::NearestMipmapLinear | MinFilter::LinearMipmapLinear => {
