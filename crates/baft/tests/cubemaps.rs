@@ -208,3 +208,46 @@ blocks = [{{ primitive = "triangles", vertices = [{{ position = [0.0, 0.0, 90.0]
         assert!(c.psnr >= 30.0, "looking along {look:?}: {c:?}");
     }
 }
+
+/// Reflection texgen per fragment is what per vertex converges to on a fine
+/// mesh, and differs from it on a coarse one (where per-vertex vectors are
+/// interpolated linearly across large faces).
+#[test]
+fn per_fragment_reflection_matches_per_vertex_on_fine_meshes_only() {
+    let dir = tempfile::tempdir().unwrap();
+    for (name, c) in COLOURS {
+        write_face(dir.path(), name, |x, y| {
+            let v = ((x / 4 + y / 4) % 2) as u8 * 60;
+            [c[0].saturating_sub(v), c[1].saturating_sub(v), c[2].saturating_sub(v)]
+        });
+    }
+    let scene = |slices: u32, per_fragment: bool| {
+        format!(
+            r#"
+[output]
+size = [96, 96]
+[camera]
+perspective = {{ fovy = 40.0, near = 0.5, far = 10.0 }}
+look_at = {{ eye = [0.0, 0.5, 3.5], center = [0.0, 0.0, 0.0] }}
+[textures.env]
+cube = {{ posx = "posx.png", negx = "negx.png", posy = "posy.png", negy = "negy.png", posz = "posz.png", negz = "negz.png" }}
+filter = "linear"
+[[objects]]
+lighting = false
+texture = "env"
+texture_env = "replace"
+texgen = {{ mode = "reflection_map", per_fragment = {per_fragment} }}
+sphere = {{ slices = {slices}, stacks = {} }}
+"#,
+            slices / 2
+        )
+    };
+    let psnr = |slices| {
+        let a = render(dir.path(), &scene(slices, false));
+        let b = render(dir.path(), &scene(slices, true));
+        common::compare(&a.to_rgb8(), &b.to_rgb8()).psnr
+    };
+    let (fine, coarse) = (psnr(192), psnr(8));
+    assert!(fine >= 30.0, "fine: {fine}");
+    assert!(coarse < fine - 8.0, "coarse {coarse} vs fine {fine}");
+}
