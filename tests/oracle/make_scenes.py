@@ -20,6 +20,11 @@ Conventions shared by both outputs (see tests/oracle/README.md, "Oracle scene pa
   every attribute its block uses, so no value is carried over between blocks.
 * Texture files: paths relative to the repository root; 2-D images put the picture's
   bottom row at t = 0 (glscript `bottomup`).
+* Cube maps: six face files uploaded top row first (glscript `fileorder`), as baft's `cube`.
+  Texgen is written with `space = "eye"` (GL's eye-space vectors and eye planes).
+* Objects with `shape = ("sphere" | "torus", params)` are baft's built-in shapes in the toml;
+  the GL side draws tests/oracle/models/baft_<kind>_<slices>x<stacks>.obj, which this script
+  writes with the vertices of crates/baft/src/mesh/shapes.rs.
 """
 import math
 import sys
@@ -171,26 +176,38 @@ def to_gl(sc):
     for k, (name, t) in enumerate(sc.get("textures", {}).items(), start=1):
         tex_ids[name] = k
         mag, mn, ws, wt = tex_params(t)
-        o.append(f"# texture {k}: {name}")
-        o.append(f"glBindTexture GL_TEXTURE_2D {k}")
-        o.append(f"glTexParameteri GL_TEXTURE_2D GL_TEXTURE_WRAP_S {ENUM[ws]}")
-        o.append(f"glTexParameteri GL_TEXTURE_2D GL_TEXTURE_WRAP_T {ENUM[wt]}")
-        o.append(f"glTexParameteri GL_TEXTURE_2D GL_TEXTURE_MAG_FILTER {ENUM[mag]}")
-        o.append(f"glTexParameteri GL_TEXTURE_2D GL_TEXTURE_MIN_FILTER {ENUM[mn]}")
-        o.append(f"glTexParameterfv GL_TEXTURE_2D GL_TEXTURE_BORDER_COLOR {garr(rgba(t.get('border_color', (0, 0, 0, 0))))}")
+        tg = "GL_TEXTURE_CUBE_MAP" if "cube" in t else "GL_TEXTURE_2D"
+        o.append(f"# texture {k}: {name}" + (" (cube map)" if "cube" in t else ""))
+        o.append(f"glBindTexture {tg} {k}")
+        o.append(f"glTexParameteri {tg} GL_TEXTURE_WRAP_S {ENUM[ws]}")
+        o.append(f"glTexParameteri {tg} GL_TEXTURE_WRAP_T {ENUM[wt]}")
+        if "cube" in t:
+            # baft has no wrap_r: r never selects a texel of a cube face (GL 1.5 3.8.6)
+            o.append(f"glTexParameteri {tg} GL_TEXTURE_WRAP_R {ENUM[wt]}")
+        o.append(f"glTexParameteri {tg} GL_TEXTURE_MAG_FILTER {ENUM[mag]}")
+        o.append(f"glTexParameteri {tg} GL_TEXTURE_MIN_FILTER {ENUM[mn]}")
+        o.append(f"glTexParameterfv {tg} GL_TEXTURE_BORDER_COLOR {garr(rgba(t.get('border_color', (0, 0, 0, 0))))}")
         if "lod_bias" in t:
-            o.append(f"glTexParameterf GL_TEXTURE_2D GL_TEXTURE_LOD_BIAS {num(t['lod_bias'])}")
+            o.append(f"glTexParameterf {tg} GL_TEXTURE_LOD_BIAS {num(t['lod_bias'])}")
         if "min_lod" in t:
-            o.append(f"glTexParameterf GL_TEXTURE_2D GL_TEXTURE_MIN_LOD {num(t['min_lod'])}")
+            o.append(f"glTexParameterf {tg} GL_TEXTURE_MIN_LOD {num(t['min_lod'])}")
         if "max_lod" in t:
-            o.append(f"glTexParameterf GL_TEXTURE_2D GL_TEXTURE_MAX_LOD {num(t['max_lod'])}")
+            o.append(f"glTexParameterf {tg} GL_TEXTURE_MAX_LOD {num(t['max_lod'])}")
         fmt = t.get("format", "rgb")
-        if "procedural" in t:
+        if "cube" in t:
+            # faces top row first (fileorder): GL's cube-face orientation, baft's `cube` rule
+            for face, target in CUBE_TARGETS:
+                o.append(f"teximage {target} 0 ../../../{t['cube'][face]} fileorder {fmt}")
+                if mn in MIPMAP_FILTERS:
+                    o.append(f"mipmaps_box {target}")
+        elif "procedural" in t:
             o.append(f"teximage_{t['procedural'].replace('_', '')} GL_TEXTURE_2D {fmt}")
         else:
             o.append(f"teximage GL_TEXTURE_2D 0 ../../../{t['file']} bottomup {fmt}")
-        if mn in MIPMAP_FILTERS:
+        if mn in MIPMAP_FILTERS and "cube" not in t:
             o.append("mipmaps_box GL_TEXTURE_2D")
+    if any("cube" in t for t in sc.get("textures", {}).values()):
+        o.append("glDisable GL_TEXTURE_CUBE_MAP_SEAMLESS   # baft's seamless = false")
     # camera
     cam = sc["camera"]
     o.append("glMatrixMode GL_PROJECTION")
@@ -246,9 +263,12 @@ def to_gl(sc):
         tex = ob.get("texture")
         uses_tex = tex is not None or any(b.get("texture") for b in ob.get("blocks", [])) or (
             "cube" in ob and any(f.get("texture") for f in ob["cube"].get("faces", {}).values()))
-        gl_bool("GL_TEXTURE_2D", uses_tex, o)
-        o.append(f"glTexEnvi GL_TEXTURE_ENV GL_TEXTURE_ENV_MODE {ENUM[ob.get('texture_env', 'modulate')]}")
-        o.append(f"glTexEnvfv GL_TEXTURE_ENV GL_TEXTURE_ENV_COLOR {garr(rgba(ob.get('env_color', (0, 0, 0, 0))))}")
+        if uses_units(sc):
+            gl_units(sc, ob, uses_tex, tex_ids, o)
+        else:
+            gl_bool("GL_TEXTURE_2D", uses_tex, o)
+            o.append(f"glTexEnvi GL_TEXTURE_ENV GL_TEXTURE_ENV_MODE {ENUM[ob.get('texture_env', 'modulate')]}")
+            o.append(f"glTexEnvfv GL_TEXTURE_ENV GL_TEXTURE_ENV_COLOR {garr(rgba(ob.get('env_color', (0, 0, 0, 0))))}")
         lit = ob.get("lighting", False)
         gl_bool("GL_LIGHTING", lit, o)
         if lit:
@@ -285,6 +305,22 @@ def to_gl(sc):
         o.append("glPushMatrix")
         gl_steps(ob.get("transform", []), frame, o)
         color = rgba(ob.get("color", (1, 1, 1, 1)))
+        nu = 1 + len(ob.get("units", []))
+        textures = sc.get("textures", {})
+
+        def bind(t):
+            o.append(f"glBindTexture {'GL_TEXTURE_CUBE_MAP' if 'cube' in textures[t] else 'GL_TEXTURE_2D'} {tex_ids[t]}")
+        if "shape" in ob:
+            kind, params = ob["shape"]
+            assert all(u.get("texgen") for u in ob.get("units", [])), "glscript's mesh gives unit 0's texcoords only"
+            if tex is not None:
+                bind(tex)
+            o.append(f"glColor4f {garr(color)}")
+            o.append("glNormal3f 0 0 1")
+            o.append("glTexCoord4f 0 0 0 1")
+            mesh_file, texcoords = shape_obj(kind, params)
+            o.append(f"mesh ../models/{mesh_file} normals" + (" texcoords" if texcoords else "")
+                     + f"   # baft's built-in {kind} " + " ".join(f"{k}={v}" for k, v in params.items()))
         if "cube" in ob:
             cube = ob["cube"]
             half = cube.get("half", 1.0)
@@ -293,24 +329,24 @@ def to_gl(sc):
                 f = faces.get(fname, {})
                 t = f.get("texture", tex)
                 if t is not None:
-                    o.append(f"glBindTexture GL_TEXTURE_2D {tex_ids[t]}")
+                    bind(t)
                 tcs = f.get("texcoords", tcs)
                 o.append(f"glColor4f {garr(color)}")
                 o.append(f"glNormal3f {garr(normal)}")
                 o.append(f"glBegin GL_QUADS   # {fname}")
                 for v, tc in zip(verts, tcs):
-                    o.append(f"glTexCoord2f {garr(tc)}")
+                    gl_texcoord(tc, nu, o)
                     o.append(f"glVertex3f {garr([half * c for c in v])}")
                 o.append("glEnd")
         for b in ob.get("blocks", []):
             t = b.get("texture", tex)
             if t is not None:
-                o.append(f"glBindTexture GL_TEXTURE_2D {tex_ids[t]}")
+                bind(t)
             o.append(f"glColor4f {garr(rgba(b.get('color', color)))}")
             o.append(f"glNormal3f {garr(b.get('normal', (0, 0, 1)))}")
             tc = list(b.get("texcoord", (0, 0, 0, 1)))
             tc = tc + [0.0, 1.0][len(tc) - 2:] if len(tc) < 4 else tc
-            o.append(f"glTexCoord4f {garr(tc)}")
+            gl_texcoord(tc, nu, o)
             o.append(f"glBegin {ENUM[b['primitive']]}")
             for v in b["vertices"]:
                 if "color" in v:
@@ -318,12 +354,158 @@ def to_gl(sc):
                 if "normal" in v:
                     o.append(f"glNormal3f {garr(v['normal'])}")
                 if "texcoord" in v:
-                    o.append(f"glTexCoord2f {garr(v['texcoord'])}")
+                    gl_texcoord(v["texcoord"], nu, o)
                 p = v["position"]
                 o.append(f"glVertex{len(p)}f {garr(p)}")
             o.append("glEnd")
         o.append("glPopMatrix")
     return "\n".join(o) + "\n"
+
+
+CUBE_TARGETS = [("posx", "GL_TEXTURE_CUBE_MAP_POSITIVE_X"), ("negx", "GL_TEXTURE_CUBE_MAP_NEGATIVE_X"),
+                ("posy", "GL_TEXTURE_CUBE_MAP_POSITIVE_Y"), ("negy", "GL_TEXTURE_CUBE_MAP_NEGATIVE_Y"),
+                ("posz", "GL_TEXTURE_CUBE_MAP_POSITIVE_Z"), ("negz", "GL_TEXTURE_CUBE_MAP_NEGATIVE_Z")]
+TEXGEN_ENUM = {"object_linear": "GL_OBJECT_LINEAR", "eye_linear": "GL_EYE_LINEAR", "sphere_map": "GL_SPHERE_MAP",
+               "reflection_map": "GL_REFLECTION_MAP", "normal_map": "GL_NORMAL_MAP"}
+DEFAULT_PLANES = {"s": (1, 0, 0, 0), "t": (0, 1, 0, 0), "r": (0, 0, 0, 0), "q": (0, 0, 0, 0)}
+
+
+def uses_units(sc):
+    """Scenes with texgen, texture matrices, cube maps or several units get the full
+    per-unit texture state on the GL side (other scenes keep their older, shorter form)."""
+    return any("cube" in t for t in sc.get("textures", {}).values()) or any(
+        k in ob for ob in sc["objects"] for k in ("texgen", "texture_matrix", "units"))
+
+
+def texgen_modes(tg):
+    """The generated mode of s, t, r, q (None: the vertex's own coordinate)."""
+    if tg is None:
+        return dict.fromkeys("strq")
+    if "mode" in tg:
+        m = tg["mode"]
+        return {"s": m, "t": m, "r": None if m == "sphere_map" else m, "q": None}
+    return {c: tg.get(c) for c in "strq"}
+
+
+def gl_texcoord(tc, units, out):
+    """A texture coordinate: glTexCoord, or the same glMultiTexCoord for every unit (baft's
+    units without texgen read unit 0's coordinates)."""
+    n = len(tc)
+    if units == 1:
+        out.append(f"glTexCoord{n}f {garr(tc)}")
+    else:
+        for k in range(units):
+            out.append(f"glMultiTexCoord{n}f GL_TEXTURE{k} {garr(tc)}")
+
+
+def gl_units(sc, ob, uses_tex, tex_ids, o):
+    """The complete state of every texture unit the scene uses, for this object: target
+    enables, binding, environment, texgen (modes, planes, enables) and texture matrix."""
+    textures = sc.get("textures", {})
+    n = max(1 + len(x.get("units", [])) for x in sc["objects"])
+    units = [dict(texture=ob.get("texture"), env=ob.get("texture_env", "modulate"), env_color=ob.get("env_color"),
+                  texgen=ob.get("texgen"), texture_matrix=ob.get("texture_matrix"))] + ob.get("units", [])
+    for k in range(n):
+        u = units[k] if k < len(units) else {}
+        t = u.get("texture")
+        cube = t is not None and "cube" in textures[t]
+        o.append(f"glActiveTexture GL_TEXTURE{k}")
+        gl_bool("GL_TEXTURE_2D", (uses_tex if k == 0 else t is not None) and not cube, o)
+        gl_bool("GL_TEXTURE_CUBE_MAP", cube, o)
+        if k > 0 and t is not None:
+            o.append(f"glBindTexture {'GL_TEXTURE_CUBE_MAP' if cube else 'GL_TEXTURE_2D'} {tex_ids[t]}")
+        o.append(f"glTexEnvi GL_TEXTURE_ENV GL_TEXTURE_ENV_MODE {ENUM[u.get('env') or 'modulate']}")
+        o.append(f"glTexEnvfv GL_TEXTURE_ENV GL_TEXTURE_ENV_COLOR {garr(rgba(u.get('env_color') or (0, 0, 0, 0)))}")
+        tg = u.get("texgen")
+        planes = (tg or {}).get("planes", {})
+        for c, m in texgen_modes(tg).items():
+            C = c.upper()
+            if m is not None:
+                o.append(f"glTexGeni GL_{C} GL_TEXTURE_GEN_MODE {TEXGEN_ENUM[m]}")
+                p = planes.get(c, DEFAULT_PLANES[c])
+                if m == "object_linear":
+                    o.append(f"glTexGenfv GL_{C} GL_OBJECT_PLANE {garr(p)}")
+                elif m == "eye_linear":
+                    # baft's space = "eye": the plane is in eye coordinates, i.e. given to GL
+                    # while the modelview matrix is the identity
+                    o += ["glPushMatrix", "glLoadIdentity", f"glTexGenfv GL_{C} GL_EYE_PLANE {garr(p)}", "glPopMatrix"]
+            gl_bool(f"GL_TEXTURE_GEN_{C}", m is not None, o)
+        o += ["glMatrixMode GL_TEXTURE", "glLoadIdentity"]
+        gl_steps(u.get("texture_matrix") or [], 0, o)
+        o.append("glMatrixMode GL_MODELVIEW")
+    o.append("glActiveTexture GL_TEXTURE0")
+
+
+# --------------------------------------------------------------------------- baft's shapes as OBJ files
+# glscript draws baft's built-in sphere and torus from OBJ files written here with the
+# vertices of crates/baft/src/mesh/shapes.rs (same formulas in double, rounded to float;
+# rows i = 0..stacks, columns j = 0..slices, each cell (a, b, c), (a, c, d)).
+MODELS_DIR = ROOT / "tests/oracle/models"
+
+
+def f32(x):
+    import numpy as np
+    return str(np.float32(x))
+
+
+def shape_vertices(kind, p):
+    verts = []  # (position, normal, texcoord)
+    if kind == "sphere":
+        rad = math.pi / 180.0
+        r = p.get("radius", 1.0)
+        ta, tb = 0.0 * rad, 360.0 * rad
+        pa, pb = -90.0 * rad, 90.0 * rad
+        rows, cols = p.get("stacks", 24), p.get("slices", 48)
+        for i in range(rows + 1):
+            for j in range(cols + 1):
+                phi = pa + (pb - pa) * i / rows
+                theta = ta + (tb - ta) * j / cols
+                n = (-math.sin(theta) * math.cos(phi), math.sin(phi), -math.cos(theta) * math.cos(phi))
+                verts.append(([c * r for c in n], n, ((theta - ta) / (tb - ta), (phi - pa) / (pb - pa))))
+        south, north = min(pa, pb) <= -math.pi / 2, max(pa, pb) >= math.pi / 2
+
+        def keep(i, second):
+            return not ((i == 0 and not second and south) or (i == rows - 1 and second and north))
+    elif kind == "torus":
+        R, r = p.get("major", 1.0), p.get("minor", 0.35)
+        rows, cols = p.get("stacks", 24), p.get("slices", 48)
+        for i in range(rows + 1):
+            for j in range(cols + 1):
+                u = 2 * math.pi * j / cols
+                v = 2 * math.pi * i / rows
+                su, cu, sv, cv = math.sin(u), math.cos(u), math.sin(v), math.cos(v)
+                verts.append((((R + r * cv) * cu, (R + r * cv) * su, r * sv), (cv * cu, cv * su, sv), (j / cols, i / rows)))
+
+        def keep(i, second):
+            return True
+    else:
+        raise ValueError(kind)
+    faces = []
+    for i in range(rows):
+        for j in range(cols):
+            a, b, c, d = i * (cols + 1) + j, i * (cols + 1) + j + 1, (i + 1) * (cols + 1) + j + 1, (i + 1) * (cols + 1) + j
+            for second, tri in ((False, (a, b, c)), (True, (a, c, d))):
+                if keep(i, second):
+                    faces.append(tri)
+    return verts, faces
+
+
+def shape_obj(kind, params, write=False):
+    """The OBJ file of a baft shape (written when `write`); returns (file name, has texcoords)."""
+    texcoords = kind == "sphere"
+    name = f"baft_{kind}_{params.get('slices', 48)}x{params.get('stacks', 24)}.obj"
+    if write:
+        verts, faces = shape_vertices(kind, params)
+        lines = [f"# baft's built-in {kind} {params} (crates/baft/src/mesh/shapes.rs), written by tests/oracle/make_scenes.py"]
+        lines += ["v " + " ".join(f32(c) for c in v[0]) for v in verts]
+        lines += ["vn " + " ".join(f32(c) for c in v[1]) for v in verts]
+        if texcoords:
+            lines += ["vt " + " ".join(f32(c) for c in v[2]) for v in verts]
+            lines += ["f " + " ".join(f"{k + 1}/{k + 1}/{k + 1}" for k in f) for f in faces]
+        else:
+            lines += ["f " + " ".join(f"{k + 1}//{k + 1}" for k in f) for f in faces]
+        (MODELS_DIR / name).write_text("\n".join(lines) + "\n")
+    return name, texcoords
 
 
 # --------------------------------------------------------------------------- TOML side
@@ -423,7 +605,10 @@ def to_toml(sc):
         mag, mn, ws, wt = tex_params(t)
         o.append("")
         o.append(f"[textures.{name}]")
-        if "procedural" in t:
+        if "cube" in t:
+            o.append("cube = { " + ", ".join(f"{face} = {tstr('../../' + t['cube'][face])}" for face, _ in CUBE_TARGETS) + " }")
+            o.append("seamless = false")
+        elif "procedural" in t:
             o.append(f"procedural = {tstr(t['procedural'])}")
             o.append("size = [64, 64]")
         else:
@@ -472,6 +657,14 @@ def to_toml(sc):
         at = ob.get("alpha_test")
         if at is not None:
             o.append(f"alpha_test = {{ func = {tstr(at[0])}, reference = {num(at[1])} }}")
+        if ob.get("texgen"):
+            o.append(f"texgen = {ttexgen(ob['texgen'])}")
+        if ob.get("texture_matrix"):
+            o.append(f"texture_matrix = {tsteps(ob['texture_matrix'])}")
+        if "shape" in ob:
+            kind, params = ob["shape"]
+            o.append(f"{kind} = {{ " + ", ".join(f"{k} = {v if isinstance(v, int) else num(v)}" for k, v in params.items()) + " }")
+            o.append('normals = "file"')
         if "cube" in ob:
             cube = ob["cube"]
             o.append("")
@@ -505,7 +698,26 @@ def to_toml(sc):
                         parts.append(f"{key} = {tarr(rgba(v[key]) if key == 'color' else v[key])}")
                 o.append("    { " + ", ".join(parts) + " },")
             o.append("]")
+        for u in ob.get("units", []):
+            o.append("")
+            o.append("[[objects.units]]")
+            o.append(f"texture = {tstr(u['texture'])}")
+            o.append(f"env = {tstr(u.get('env', 'modulate'))}")
+            o.append(f"env_color = {tarr(rgba(u.get('env_color', (0, 0, 0, 0))))}")
+            if u.get("texgen"):
+                o.append(f"texgen = {ttexgen(u['texgen'])}")
+            if u.get("texture_matrix"):
+                o.append(f"texture_matrix = {tsteps(u['texture_matrix'])}")
     return "\n".join(o) + "\n"
+
+
+def ttexgen(tg):
+    """Always space = "eye": GL's eye-space vectors, and eye planes in eye coordinates."""
+    parts = [f"mode = {tstr(tg['mode'])}"] if "mode" in tg else [f"{c} = {tstr(tg[c])}" for c in "strq" if c in tg]
+    parts.append('space = "eye"')
+    if tg.get("planes"):
+        parts.append("planes = { " + ", ".join(f"{c} = {tarr(p)}" for c, p in tg["planes"].items()) + " }")
+    return "{ " + ", ".join(parts) + " }"
 
 
 # --------------------------------------------------------------------------- geometry helpers
@@ -1029,6 +1241,153 @@ scene(name="prims_flat_colors", title="flat shading of strips, fans, quad strips
           for b in prim_blocks(colors=True, affine_quads=False)])])
 
 
+
+# 8. texgen, cube maps, texture matrices, multitexture ------------------------------------------
+# Texgen is written with baft's space = "eye" (GL's eye-space vectors; eye planes in eye
+# coordinates, given to GL with the identity modelview). The sphere and torus are baft's
+# built-in shapes; glscript draws the same vertices from tests/oracle/models/baft_*.obj.
+CASTLE = {f: f"assets/reference/cube_{f}.png" for f, _ in CUBE_TARGETS}
+CASTLE_LIN = dict(cube=CASTLE, format="rgb", wrap="clamp_to_edge", mag_filter="linear", min_filter="linear")
+CASTLE_MIP = dict(CASTLE_LIN, min_filter="linear_mipmap_linear")
+ENV_CAM = dict(perspective=(40, 1, 100), look_at=((0, 0, 4), (0, 0, 0), (0, 1, 0)))
+SPHERE = ("sphere", dict(slices=48, stacks=24))
+TORUS = ("torus", dict(major=1.0, minor=0.35, slices=48, stacks=24))
+MANDRILL_TRI = dict(file="assets/textures/mandrill.bmp", format="rgb", mag_filter="linear",
+                    min_filter="linear_mipmap_linear")
+
+
+def look_at_matrix(eye, center, up):
+    """gluLookAt's matrix (double)."""
+    import numpy as np
+    eye, center, up = (np.array(v, dtype=float) for v in (eye, center, up))
+    f = center - eye
+    f /= np.linalg.norm(f)
+    side = np.cross(f, up)
+    side /= np.linalg.norm(side)
+    u = np.cross(side, f)
+    m = np.identity(4)
+    m[0, :3], m[1, :3], m[2, :3] = side, u, -f
+    return m @ np.array([[1, 0, 0, -eye[0]], [0, 1, 0, -eye[1]], [0, 0, 1, -eye[2]], [0, 0, 0, 1]], dtype=float)
+
+
+def eye_plane(world_plane, view):
+    """A plane given in world coordinates, as GL stores it in eye coordinates: p · V⁻¹."""
+    import numpy as np
+    return [float(x) for x in np.array(world_plane, dtype=float) @ np.linalg.inv(view)]
+
+
+scene(name="texgen_object_linear_cube",
+      title="OBJECT_LINEAR texgen with non-default s and t planes on a rotated cube (mandrill, trilinear)",
+      notes=["The planes replace the cube's own texture coordinates; they move with the cube."],
+      background=(0.2, 0.25, 0.3), camera=dict(perspective=(40, 1, 30), look_at=((0, 0, 5.5), (0, 0, 0), (0, 1, 0))),
+      textures={"mandrill": MANDRILL_TRI},
+      objects=[dict(name="cube", texture="mandrill", texture_env="replace",
+                    texgen=dict(s="object_linear", t="object_linear",
+                                planes=dict(s=(0.35, 0.0, 0.3, 0.5), t=(-0.1, 0.45, 0.2, 0.5))),
+                    transform=[dict(rotate=30, axis=(1, 0, 0)), dict(rotate=-40, axis=(0, 1, 0)),
+                               dict(rotate=10, axis=(0, 0, 1))], cube=dict())])
+
+EYE_LIN_LOOK = ((0, 2.0, 4.5), (0, -0.3, 0), (0, 1, 0))
+EYE_LIN_VIEW = look_at_matrix(*EYE_LIN_LOOK)
+EYE_LIN_PLANES = dict(s=eye_plane((0.5, 0, 0, 0), EYE_LIN_VIEW), t=eye_plane((0, 0, 0.5, 0.25), EYE_LIN_VIEW))
+scene(name="texgen_eye_linear",
+      title="EYE_LINEAR texgen (planes s = x/2, t = z/2 + 1/4 of the world, in eye coordinates) on a floor and a sphere",
+      notes=["The eye planes are the world planes times the inverse view matrix, computed here in double:",
+             "baft's texgen space = \"eye\" takes them as they are, and GL receives them with the identity modelview.",
+             "Both objects have their own transforms, which eye-linear coordinates do not follow."],
+      background=(0.4, 0.6, 0.9), camera=dict(perspective=(50, 1, 30), look_at=EYE_LIN_LOOK),
+      textures={"checker": dict(procedural="checkerboard", mag_filter="linear", min_filter="linear_mipmap_linear")},
+      objects=[dict(name="floor", texture="checker", texture_env="replace",
+                    texgen=dict(s="eye_linear", t="eye_linear", planes=EYE_LIN_PLANES),
+                    transform=[dict(rotate=25, axis=(0, 1, 0))],
+                    blocks=[quad((-3, -1, 3), (3, -1, 3), (3, -1, -3), (-3, -1, -3), None, None, None, None)]),
+               dict(name="sphere", texture="checker", texture_env="modulate", color=(1, 0.55, 0.5),
+                    texgen=dict(s="eye_linear", t="eye_linear", planes=EYE_LIN_PLANES),
+                    transform=[dict(translate=(0.4, 0, -0.3)), dict(rotate=70, axis=(1, 0, 0))], shape=SPHERE)])
+
+scene(name="texgen_normal_map_torus",
+      title="NORMAL_MAP texgen on s, t, r into the castle cube map (LINEAR, clamp to edge) on a rotated torus",
+      background=(0, 0, 0), camera=ENV_CAM, textures={"castle": CASTLE_LIN},
+      objects=[dict(name="torus", texture="castle", texture_env="replace", texgen=dict(mode="normal_map"),
+                    transform=[dict(rotate=-55, axis=(1, 0, 0)), dict(rotate=20, axis=(0, 1, 0))], shape=TORUS)])
+
+scene(name="cubemap_reflect_mipmap_sphere",
+      title="REFLECTION_MAP into the castle cube map with LINEAR_MIPMAP_LINEAR and box mipmaps, on baft's built-in sphere",
+      background=(0, 0, 0), camera=ENV_CAM, textures={"castle": CASTLE_MIP},
+      objects=[dict(name="sphere", texture="castle", texture_env="replace", texgen=dict(mode="reflection_map"),
+                    shape=SPHERE)])
+
+scene(name="cubemap_reflect_mipmap_torus",
+      title="REFLECTION_MAP into the castle cube map with LINEAR_MIPMAP_LINEAR and box mipmaps, on a rotated torus",
+      background=(0, 0, 0), camera=ENV_CAM, textures={"castle": CASTLE_MIP},
+      objects=[dict(name="torus", texture="castle", texture_env="replace", texgen=dict(mode="reflection_map"),
+                    transform=[dict(rotate=-60, axis=(1, 0, 0)), dict(rotate=25, axis=(0, 0, 1))], shape=TORUS)])
+
+scene(name="texmatrix_2d",
+      title="a texture matrix (translate, rotate, scale, translate) on a mandrill quad in perspective, trilinear",
+      notes=["texture matrix = T(0.5, 0.5) R(30, z) S(1.5, 2) T(-0.5, -0.4): applied to (s, t, 0, 1)."],
+      background=(0.1, 0.1, 0.1), camera=dict(perspective=(50, 1, 20), look_at=((0, 0.6, 3), (0, 0, 0), (0, 1, 0))),
+      textures={"mandrill": MANDRILL_TRI},
+      objects=[dict(name="quad", texture="mandrill", texture_env="replace",
+                    texture_matrix=[dict(translate=(0.5, 0.5, 0)), dict(rotate=30, axis=(0, 0, 1)),
+                                    dict(scale=(1.5, 2.0, 1.0)), dict(translate=(-0.5, -0.4, 0))],
+                    transform=[dict(rotate=-55, axis=(1, 0, 0)), dict(rotate=15, axis=(0, 0, 1))],
+                    blocks=[quad((-1.5, -1.2, 0), (1.5, -1.2, 0), (1.5, 1.2, 0), (-1.5, 1.2, 0))])])
+
+scene(name="texmatrix_reflection",
+      title="a texture matrix (rotate, scale, translate) applied to REFLECTION_MAP vectors, castle cube map, sphere",
+      notes=["texture matrix = R(35, y) S(1, 1.6, 1) T(0.25, 0, 0), applied to (rx, ry, rz, q = 1)."],
+      background=(0, 0, 0), camera=ENV_CAM, textures={"castle": CASTLE_LIN},
+      objects=[dict(name="sphere", texture="castle", texture_env="replace", texgen=dict(mode="reflection_map"),
+                    texture_matrix=[dict(rotate=35, axis=(0, 1, 0)), dict(scale=(1.0, 1.6, 1.0)),
+                                    dict(translate=(0.25, 0.0, 0.0))],
+                    shape=SPHERE)])
+
+EARTH_TRI = dict(file="assets/reference/earth.png", format="rgb", wrap_s="repeat", wrap_t="clamp_to_edge",
+                 mag_filter="linear", min_filter="linear_mipmap_linear")
+scene(name="multitex_earth_reflect_add",
+      title="two units: the lit earth (MODULATE, unit 0) plus a REFLECTION_MAP castle cube map with ADD (unit 1), sphere",
+      background=(0, 0, 0), camera=ENV_CAM, lighting=dict(MODEL_PLAIN, ambient=(0.05, 0.05, 0.05)),
+      lights=[light("directional", direction=(-1, 1, 1), ambient=(0.1, 0.1, 0.1), diffuse=(0.7, 0.7, 0.7),
+                    specular=(0, 0, 0))],
+      materials={"earth": dict(ambient=(1, 1, 1), diffuse=(1, 1, 1), specular=(0, 0, 0), emission=(0, 0, 0), shininess=0)},
+      textures={"earth": EARTH_TRI, "castle": CASTLE_LIN},
+      objects=[dict(name="sphere", lighting=True, material="earth", texture="earth", texture_env="modulate",
+                    units=[dict(texture="castle", env="add", texgen=dict(mode="reflection_map"))],
+                    transform=[dict(rotate=15, axis=(1, 0, 0)), dict(rotate=-20, axis=(0, 1, 0))], shape=SPHERE)])
+
+DISC_EDGE = dict(RGBA_LIN, wrap="clamp_to_edge")
+scene(name="multitex_decal_object_linear",
+      title="two units: unit 1 DECALs an RGBA disc with OBJECT_LINEAR coordinates over a lit, MODULATEd cube; "
+            "a quad with unit 1 reading unit 0's coordinates",
+      notes=["The quad's units share one set of texture coordinates (glMultiTexCoord to both units)."],
+      background=(0.15, 0.15, 0.2), camera=dict(perspective=(40, 1, 30), look_at=((0, 0.8, 6), (0, 0, 0), (0, 1, 0))),
+      lighting=MODEL_PLAIN,
+      lights=[light("directional", direction=(0.3, 0.6, 1.0), ambient=(0.1, 0.1, 0.1), diffuse=(0.9, 0.9, 0.9),
+                    specular=(0, 0, 0))],
+      materials={"white": dict(ambient=(0.4, 0.4, 0.4), diffuse=(0.9, 0.9, 0.9), specular=(0, 0, 0),
+                               emission=(0, 0, 0), shininess=0)},
+      textures={"mandrill": MANDRILL_TRI, "disc": DISC_EDGE,
+                "checker": dict(procedural="checkerboard", filter="nearest")},
+      objects=[dict(name="cube", lighting=True, material="white", texture="mandrill", texture_env="modulate",
+                    units=[dict(texture="disc", env="decal",
+                                texgen=dict(s="object_linear", t="object_linear",
+                                            planes=dict(s=(0.45, 0.0, 0.2, 0.5), t=(0.0, 0.45, -0.2, 0.5))))],
+                    transform=[dict(translate=(-1.05, 0, 0)), dict(rotate=25, axis=(1, 0, 0)),
+                               dict(rotate=-35, axis=(0, 1, 0)), dict(scale=0.75)], cube=dict()),
+               dict(name="quad", texture="checker", texture_env="replace", units=[dict(texture="disc", env="decal")],
+                    transform=[dict(translate=(1.1, 0, 0)), dict(rotate=-20, axis=(0, 1, 0))],
+                    blocks=[rect(-0.8, -0.8, 0.8, 0.8, tc=((-0.25, -0.25), (1.25, 1.25)))])])
+
+scene(name="texgen_sphere_map_torus",
+      title="SPHERE_MAP texgen on a rotated torus with the mirror-ball photograph (trilinear, clamp to edge)",
+      background=(0, 0, 0), camera=ENV_CAM,
+      textures={"mirror_ball": dict(file="assets/reference/spheremap.png", format="rgb", wrap="clamp_to_edge",
+                                    mag_filter="linear", min_filter="linear_mipmap_linear")},
+      objects=[dict(name="torus", texture="mirror_ball", texture_env="replace", texgen=dict(mode="sphere_map"),
+                    transform=[dict(rotate=-50, axis=(1, 0, 0)), dict(rotate=30, axis=(0, 1, 0))], shape=TORUS)])
+
+
 def main(argv):
     names = set(argv)
     GL_DIR.mkdir(parents=True, exist_ok=True)
@@ -1036,6 +1395,9 @@ def main(argv):
     for sc in SCENES:
         if names and sc["name"] not in names:
             continue
+        for ob in sc["objects"]:
+            if "shape" in ob:
+                shape_obj(*ob["shape"], write=True)
         (GL_DIR / f"{sc['name']}.gl").write_text(to_gl(sc))
         (TOML_DIR / f"{sc['name']}.toml").write_text(to_toml(sc))
         print(sc["name"])
