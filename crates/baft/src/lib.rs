@@ -73,6 +73,7 @@ pub mod mesh;
 pub mod output;
 pub mod pipeline;
 pub mod scene;
+pub mod shadow;
 pub mod texture;
 pub mod transform;
 

@@ -218,7 +218,11 @@ fn per_fragment_reflection_matches_per_vertex_on_fine_meshes_only() {
     for (name, c) in COLOURS {
         write_face(dir.path(), name, |x, y| {
             let v = ((x / 4 + y / 4) % 2) as u8 * 60;
-            [c[0].saturating_sub(v), c[1].saturating_sub(v), c[2].saturating_sub(v)]
+            [
+                c[0].saturating_sub(v),
+                c[1].saturating_sub(v),
+                c[2].saturating_sub(v),
+            ]
         });
     }
     let scene = |slices: u32, per_fragment: bool| {

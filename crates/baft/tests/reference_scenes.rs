@@ -63,6 +63,16 @@ fn cubemap_reflect() {
     reference("cubemap_reflect");
 }
 
+#[test]
+fn shadow_planar() {
+    reference("shadow_planar");
+}
+
+#[test]
+fn shadow_map() {
+    reference("shadow_map");
+}
+
 /// Exact by design (SCENES.md): every pixel centre lands on a level-3
 /// texel centre, so the image must be identical, not merely close.
 #[test]

@@ -10,10 +10,10 @@
 
 use glam::{Vec3, Vec4};
 
-use super::state::TexGen;
 use super::state::{
     AlphaTest, Blend, BlendFactor, CompareFunc, DepthState, DrawState, TexEnv, TexEnvMode,
 };
+use super::state::{ShadowTest, StencilState, TexGen};
 use super::vertex::{Layout, generate};
 use crate::light::{Lighting, Shade};
 use crate::texture::{CubeSampler, Format, MagFilter, MinFilter, Sampler, TextureKind};
@@ -93,6 +93,9 @@ pub(crate) struct Shader<'f> {
     /// Per-pixel lighting: the lighting and where normal and eye position sit.
     pub lighting: Option<(&'f Lighting, usize)>,
     pub alpha_test: Option<PreparedAlphaTest>,
+    pub stencil: Option<StencilState>,
+    /// Shadow tests and where their coordinates sit among the varyings.
+    pub shadows: Vec<(&'f ShadowTest, usize)>,
     pub depth: DepthState,
     pub blend: Option<Blend>,
     pub color_mask: [bool; 4],
@@ -156,6 +159,14 @@ impl<'f> Shader<'f> {
                 .filter(|_| state.shade_model == super::state::ShadeModel::PerPixel)
                 .zip(layout.normal_eye),
             alpha_test: state.alpha_test.as_ref().map(PreparedAlphaTest::new),
+            stencil: state.stencil,
+            shadows: state
+                .shadows
+                .iter()
+                .take(layout.shadow_count)
+                .enumerate()
+                .map(|(k, t)| (t, layout.shadows + 4 * k))
+                .collect(),
             depth: state.depth,
             // GL clamps the blend colour to [0, 1] when it is set (§4.1.8).
             blend: state.blend.map(|b| Blend {
@@ -165,6 +176,19 @@ impl<'f> Shader<'f> {
             color_mask: state.color_mask,
             varyings: layout.interpolated,
         }
+    }
+
+    /// How much light the shadow tests let through at a fragment: the product
+    /// of each test's visibility.
+    #[inline]
+    pub fn light_visibility(&self, var: &[f32]) -> f32 {
+        self.shadows
+            .iter()
+            .map(|(test, at)| {
+                test.map
+                    .visibility(Vec4::from_slice(&var[*at..*at + 4]), test.pcf)
+            })
+            .product()
     }
 
     /// The lighting equation per fragment (per-pixel shading).

@@ -26,8 +26,8 @@ mod vertex;
 
 pub use state::{
     AlphaTest, Blend, BlendFactor, CompareFunc, CullFace, DepthState, DrawState, FrontFace,
-    MAX_TEXTURE_UNITS, PolygonOffset, Primitive, ShadeModel, TexEnv, TexEnvMode, TexGen,
-    TexGenMode, TextureUnit, Viewport,
+    MAX_TEXTURE_UNITS, PolygonOffset, Primitive, ShadeModel, ShadowTest, StencilOp, StencilState,
+    TexEnv, TexEnvMode, TexGen, TexGenMode, TextureUnit, Viewport,
 };
 pub use target::{MAX_TARGET_PIXELS, MAX_TARGET_SIZE, Target, check_size};
 pub use vertex::Vertex;
@@ -170,16 +170,18 @@ impl Renderer {
         let width = frame.width as usize;
         let band_len = width * TILE as usize;
         let bins = &frame.bins;
-        let (color, depth) = (&mut target.color, &mut target.depth);
+        let (color, depth, stencil) = (&mut target.color, &mut target.depth, &mut target.stencil);
         self.pool.install(|| {
             color
                 .par_chunks_mut(band_len)
                 .zip(depth.par_chunks_mut(band_len))
+                .zip(stencil.par_chunks_mut(band_len))
                 .enumerate()
-                .for_each(|(ty, (color, depth))| {
+                .for_each(|(ty, ((color, depth), stencil))| {
                     let mut band = Band {
                         color,
                         depth,
+                        stencil,
                         width,
                         y0: ty as i32 * TILE,
                     };

@@ -29,6 +29,7 @@ const QUAD: [(i32, i32); 4] = [(0, 0), (1, 0), (0, 1), (1, 1)];
 pub(crate) struct Band<'a> {
     pub color: &'a mut [[u8; 4]],
     pub depth: &'a mut [f32],
+    pub stencil: &'a mut [u8],
     pub width: usize,
     /// The band's first row.
     pub y0: i32,
@@ -119,7 +120,10 @@ fn quad(
         }
     }
 
-    let early_depth = shader.alpha_test.is_none();
+    // Without an alpha test or a stencil test (whose depth-fail operation
+    // must still run), a fragment failing the depth test is discarded before
+    // it is textured.
+    let early_depth = shader.alpha_test.is_none() && shader.stencil.is_none();
     for (k, &(dx, dy)) in QUAD.iter().enumerate() {
         if mask & (1 << k) == 0 {
             continue;
@@ -146,18 +150,37 @@ fn quad(
         if let Some(sec) = secondary {
             color = (color + sec.truncate().extend(0.0)).min(Vec4::ONE);
         }
+        if !shader.shadows.is_empty() {
+            let lit = shader.light_visibility(v);
+            color = (color.truncate() * lit).extend(color.w);
+        }
         if let Some(test) = &shader.alpha_test
             && !test.passes(color.w)
         {
             continue;
         }
+        // GL 1.5 §4.1.5: the stencil test, then the depth test, each with
+        // its stencil operation.
+        if let Some(st) = &shader.stencil {
+            let stored = band.stencil[index];
+            if !st.passes(stored) {
+                band.stencil[index] = st.update(stored, st.fail);
+                continue;
+            }
+        }
         if depth.test {
             if !early_depth && !depth.func.test(z, band.depth[index]) {
+                if let Some(st) = &shader.stencil {
+                    band.stencil[index] = st.update(band.stencil[index], st.depth_fail);
+                }
                 continue;
             }
             if depth.write {
                 band.depth[index] = z;
             }
+        }
+        if let Some(st) = &shader.stencil {
+            band.stencil[index] = st.update(band.stencil[index], st.pass);
         }
         let out = match &shader.blend {
             Some(b) => {

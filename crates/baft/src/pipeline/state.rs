@@ -299,6 +299,103 @@ pub struct DrawState {
     pub color_mask: [bool; 4],
     /// The scissor box in window coordinates (x, y, width, height), y up.
     pub scissor: Option<[i32; 4]>,
+    /// `GL_STENCIL_TEST` with its function and operations.
+    pub stencil: Option<StencilState>,
+    /// Shadow-buffer tests (digest §12), beyond GL 1.5's fixed function:
+    /// each multiplies the fragment's colour, after the colour sum, by the
+    /// fraction of its shadow-map samples that see the light.
+    pub shadows: Vec<ShadowTest>,
+}
+
+named_enum! {
+    /// What the stencil test does to the stored value (GL 1.5 §4.1.5).
+    StencilOp {
+        Keep = "keep", Zero = "zero", Replace = "replace", Incr = "incr", Decr = "decr",
+        Invert = "invert",
+    }
+}
+
+impl StencilOp {
+    /// The new stored value (before the write mask).
+    #[inline]
+    pub fn apply(self, stored: u8, reference: u8) -> u8 {
+        match self {
+            StencilOp::Keep => stored,
+            StencilOp::Zero => 0,
+            StencilOp::Replace => reference,
+            StencilOp::Incr => stored.saturating_add(1),
+            StencilOp::Decr => stored.saturating_sub(1),
+            StencilOp::Invert => !stored,
+        }
+    }
+}
+
+/// `glStencilFunc`, `glStencilOp` and `glStencilMask` (GL 1.5 §4.1.5).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StencilState {
+    pub func: CompareFunc,
+    pub reference: u8,
+    /// Both the reference and the stored value are ANDed with it.
+    pub mask: u8,
+    /// When the stencil test fails.
+    pub fail: StencilOp,
+    /// When it passes and the depth test fails.
+    pub depth_fail: StencilOp,
+    /// When both pass (or there is no depth test).
+    pub pass: StencilOp,
+    pub write_mask: u8,
+}
+
+impl StencilState {
+    /// Passes where `func(reference, stored)`, keeping the buffer.
+    pub fn test(func: CompareFunc, reference: u8) -> Self {
+        StencilState {
+            func,
+            reference,
+            mask: 0xff,
+            fail: StencilOp::Keep,
+            depth_fail: StencilOp::Keep,
+            pass: StencilOp::Keep,
+            write_mask: 0xff,
+        }
+    }
+
+    /// This state with `mask` for the comparison.
+    pub fn with_mask(mut self, mask: u8) -> Self {
+        self.mask = mask;
+        self
+    }
+
+    /// Whether `(reference & mask) func (stored & mask)`.
+    #[inline]
+    pub fn passes(&self, stored: u8) -> bool {
+        self.func.test(
+            f32::from(self.reference & self.mask),
+            f32::from(stored & self.mask),
+        )
+    }
+
+    /// `stored` after `op`, through the write mask.
+    #[inline]
+    pub fn update(&self, stored: u8, op: StencilOp) -> u8 {
+        let new = op.apply(stored, self.reference);
+        (stored & !self.write_mask) | (new & self.write_mask)
+    }
+}
+
+/// One shadow-buffer test of a draw: where the fragment falls in a light's
+/// depth buffer, and whether the light sees it there.
+#[derive(Clone, Debug)]
+pub struct ShadowTest {
+    pub map: Arc<crate::shadow::ShadowMap>,
+    /// Eye coordinates to the map's coordinates: for a planar map
+    /// homogeneous (s, t, r, q) with s/q, t/q across the map in [0, 1] and
+    /// r/q its window depth; for a cube map the position relative to the
+    /// light, in world orientation.
+    pub matrix: Mat4,
+    /// Samples k x k texels around the fragment's (percentage-closer
+    /// filtering); 1 is a single sample.
+    pub pcf: u32,
 }
 
 impl DrawState {
@@ -322,6 +419,8 @@ impl DrawState {
             blend: None,
             color_mask: [true; 4],
             scissor: None,
+            stencil: None,
+            shadows: Vec::new(),
         }
     }
 }

@@ -1,4 +1,5 @@
-//! The framebuffer: an RGBA8 colour buffer and a depth buffer.
+//! The framebuffer: an RGBA8 colour buffer, a depth buffer and an 8-bit
+//! stencil buffer.
 //!
 //! Rows are stored top first (row 0 is the top of the image, as PNG stores
 //! it); GL's window coordinates have y up, and setup converts between the
@@ -25,6 +26,7 @@ pub struct Target {
     height: u32,
     pub(crate) color: Vec<[u8; 4]>,
     pub(crate) depth: Vec<f32>,
+    pub(crate) stencil: Vec<u8>,
 }
 
 /// Converts a colour in [0, 1] to 8 bits, rounding to nearest (as
@@ -45,6 +47,7 @@ impl Target {
             height,
             color: vec![[0, 0, 0, 0]; n],
             depth: vec![1.0; n],
+            stencil: vec![0; n],
         })
     }
 
@@ -64,6 +67,21 @@ impl Target {
     /// `glClear` of the depth buffer to `depth` (clamped to [0, 1]).
     pub fn clear_depth(&mut self, depth: f32) {
         self.depth.fill(depth.clamp(0.0, 1.0));
+    }
+
+    /// `glClear` of the stencil buffer (8 bits) to `value`.
+    pub fn clear_stencil(&mut self, value: u8) {
+        self.stencil.fill(value);
+    }
+
+    /// The stencil value of the pixel in column `x`, row `y` from the top.
+    pub fn stencil_at(&self, x: u32, y: u32) -> u8 {
+        self.stencil[self.index(x, y)]
+    }
+
+    /// All depth values, top row first.
+    pub fn depths(&self) -> &[f32] {
+        &self.depth
     }
 
     /// The colour of the pixel in column `x`, row `y` from the top.

@@ -55,8 +55,12 @@ impl Vertex {
     }
 }
 
-/// The most varyings a vertex carries.
-pub(crate) const MAX_VARYINGS: usize = 40;
+/// The most shadow tests a draw makes.
+pub const MAX_SHADOWS: usize = 2;
+
+/// The most varyings a vertex carries: colours 8, texture units 16,
+/// normal and eye position 6, shadows 8, back colours 8.
+pub(crate) const MAX_VARYINGS: usize = 46;
 
 /// Where each attribute sits in a vertex's varyings, chosen per draw.
 ///
@@ -74,6 +78,9 @@ pub(crate) struct Layout {
     pub tex: [usize; MAX_TEXTURE_UNITS],
     /// Eye-space normal (3) then eye-space position (3).
     pub normal_eye: Option<usize>,
+    /// Each shadow test's map coordinates (4), from the first offset.
+    pub shadows: usize,
+    pub shadow_count: usize,
     /// Back primary (4) then back secondary (4).
     pub back: Option<usize>,
 }
@@ -102,6 +109,8 @@ impl Layout {
             *slot = take(4);
         }
         let normal_eye = needs_eye.then(|| take(6));
+        let shadow_count = state.shadows.len().min(MAX_SHADOWS);
+        let shadows = take(4 * shadow_count);
         let interpolated = take(0);
         let back = lighting
             .filter(|l| l.model.two_side && !per_pixel)
@@ -114,6 +123,8 @@ impl Layout {
             units,
             tex,
             normal_eye,
+            shadows,
+            shadow_count,
             back,
         }
     }
@@ -200,6 +211,9 @@ impl<'s> VertexStage<'s> {
                     put_shade(&mut put, layout, at, Some(at + 4), back);
                 }
             }
+        }
+        for (k, test) in s.shadows.iter().enumerate().take(layout.shadow_count) {
+            put(layout.shadows + 4 * k, test.matrix * eye, 4);
         }
         for (k, unit) in s.textures.iter().enumerate().take(layout.units) {
             let tc = generate(&unit.texgen, v.texcoords[k], v.position, eye, n, false);

@@ -26,6 +26,30 @@ pub struct SceneFile {
     #[serde(default)]
     pub objects: Vec<Object>,
     pub skybox: Option<Skybox>,
+    #[serde(default)]
+    pub planar_shadows: Vec<PlanarShadow>,
+}
+
+/// A shadow projected onto a plane from one light.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlanarShadow {
+    /// Index into `[[lights]]`.
+    pub light: usize,
+    /// The object the shadow falls on.
+    pub receiver: String,
+    pub plane: Plane,
+    /// The objects that cast it (default: all but the receiver).
+    pub casters: Option<Vec<String>>,
+    pub color: Option<Vec<f64>>,
+    pub offset: Option<[f64; 2]>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Plane {
+    pub point: [f64; 3],
+    pub normal: [f64; 3],
 }
 
 /// A background drawn from a cube map, behind everything.
@@ -134,6 +158,31 @@ pub struct Light {
     pub spot_direction: Option<[f64; 3]>,
     pub spot_exponent: Option<f64>,
     pub spot_cutoff: Option<f64>,
+    pub shadow: Option<LightShadow>,
+}
+
+/// `shadow = true`, or a table.
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+pub enum LightShadow {
+    On(bool),
+    Table(Box<ShadowTable>),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShadowTable {
+    pub size: Option<u32>,
+    /// `"auto"`, `"perspective"`, `"ortho"` or `"cube"`.
+    pub kind: Option<String>,
+    /// `[factor, units]` of the polygon offset.
+    pub bias: Option<[f64; 2]>,
+    pub pcf: Option<u32>,
+    pub fovy: Option<f64>,
+    pub near: Option<f64>,
+    pub far: Option<f64>,
+    pub center: Option<[f64; 3]>,
+    pub up: Option<[f64; 3]>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -224,6 +273,8 @@ pub struct Object {
     pub material: Option<String>,
     pub back_material: Option<String>,
     pub lighting: Option<bool>,
+    pub cast_shadows: Option<bool>,
+    pub receive_shadows: Option<bool>,
     pub color: Option<Vec<f64>>,
     pub shading: Option<String>,
     pub normalize: Option<bool>,

@@ -22,9 +22,11 @@ use glam::{DVec3, Mat3, Mat4, Vec3, Vec4};
 use crate::error::{Error, Result};
 use crate::light::{Light, LightModel, Lighting, Material};
 use crate::pipeline::{
-    DrawState, Frame, Primitive, Renderer, Target, TexEnv, TexEnvMode, TexGen, TexGenMode,
+    Blend, BlendFactor, CompareFunc, DrawState, Frame, PolygonOffset, Primitive, Renderer,
+    ShadowTest, StencilOp, StencilState, Target, TexEnv, TexEnvMode, TexGen, TexGenMode,
     TextureUnit, Vertex, Viewport,
 };
+use crate::shadow::ShadowMap;
 use crate::texture::{SamplerParams, TexImage, Texture, TextureKind};
 use crate::transform;
 
@@ -46,6 +48,7 @@ pub struct Scene {
     pub skybox: Option<SceneTexture>,
     /// The cube maps rendered from the scene, in the order they are made.
     pub dynamic: Vec<SceneTexture>,
+    pub planar_shadows: Vec<PlanarShadow>,
 }
 
 /// The camera: a projection and a view transform.
@@ -149,6 +152,57 @@ pub enum LightSpace {
 pub struct SceneLight {
     pub light: Light,
     pub space: LightSpace,
+    /// Its shadow buffer, if it casts shadows that way.
+    pub shadow: Option<ShadowSpec>,
+}
+
+/// How a light's shadow buffer is made.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShadowSpec {
+    /// The buffer's side in texels.
+    pub size: u32,
+    pub kind: ShadowKind,
+    /// Depth bias while rendering the buffer: `glPolygonOffset(factor,
+    /// units)`, slope-scaled and constant (GL 1.5 §3.5.5).
+    pub bias: PolygonOffset,
+    /// k x k percentage-closer filtering; 1 is one sample.
+    pub pcf: u32,
+    /// Overrides of the fitted view: field of view, near and far planes,
+    /// the point it looks at and its up direction.
+    pub fovy: Option<f64>,
+    pub near: Option<f64>,
+    pub far: Option<f64>,
+    pub center: Option<Vec3>,
+    pub up: Option<Vec3>,
+}
+
+/// The view of a shadow buffer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ShadowKind {
+    /// Orthographic for directional lights, perspective for spots, six
+    /// faces for other point lights.
+    Auto,
+    Perspective,
+    Ortho,
+    Cube,
+}
+
+/// A shadow projected onto a plane (digest §12).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlanarShadow {
+    /// Index into the scene's lights.
+    pub light: usize,
+    /// Index of the object the shadow falls on.
+    pub receiver: usize,
+    /// Indices of the objects that cast it.
+    pub casters: Vec<usize>,
+    /// The projection onto the plane from the light, world coordinates.
+    pub matrix: Mat4,
+    /// Drawn in this colour instead of redrawing the receiver with ambient
+    /// light only.
+    pub color: Option<Vec4>,
+    /// The projected faces' polygon offset (against z-fighting).
+    pub offset: PolygonOffset,
 }
 
 /// An object: a transform, its fixed-function state, and its draws.
@@ -159,6 +213,8 @@ pub struct Object {
     /// The state of its draws, without matrices, viewport and texture.
     pub state: DrawState,
     pub lit: bool,
+    pub cast_shadows: bool,
+    pub receive_shadows: bool,
     /// The texture environment of its textured draws (unit 0).
     pub env: TexEnv,
     /// Unit 0's texgen and texture matrix.
@@ -313,6 +369,7 @@ impl Scene {
         target.clear_color(self.background);
         target.clear_depth(1.0);
         let mut frame = Frame::new(width, height)?;
+        let buffers = self.shadow_buffers(options.frame, renderer)?;
         let view = View {
             projection: self.projection(width, height)?,
             view: finite(
@@ -324,6 +381,8 @@ impl Scene {
             height,
             frame: options.frame,
             hidden: &[],
+            buffers: &buffers,
+            with_shadows: true,
         };
         self.draw_view(&mut frame, &view, &dynamic)?;
         Ok((frame, target))
@@ -404,6 +463,8 @@ impl Scene {
                 height: size,
                 frame,
                 hidden: &hidden,
+                buffers: &[],
+                with_shadows: false,
             };
             self.draw_view(&mut f, &v, dynamic)?;
             renderer.render(&f, &mut target)?;
@@ -443,14 +504,35 @@ impl Scene {
         Ok(maps)
     }
 
-    /// Draws the skybox and every object not hidden, as `v` sees them.
+    /// The lights in eye coordinates of `view` (world-space lights turned
+    /// and moved by it, as `glLightfv` after `gluLookAt`).
+    fn eye_lights(&self, view: Mat4) -> Vec<Light> {
+        self.lights
+            .iter()
+            .map(|l| {
+                let mut light = l.light;
+                if l.space == LightSpace::World {
+                    light.position = view * light.position;
+                    light.spot_direction = view.transform_vector3(light.spot_direction);
+                }
+                light
+            })
+            .collect()
+    }
+
+    /// Draws the skybox and every object not hidden, as `v` sees them; with
+    /// shadows, in the lecture's passes (digest §12): everything lit by the
+    /// unshadowed lights and the shadowed lights' ambient part; for each
+    /// projected shadow, the receiver again with ambient light only where
+    /// the casters' projections fall; for each shadow buffer, its light's
+    /// diffuse and specular light added where the buffer says the light
+    /// sees the fragment.
     fn draw_view(
         &self,
         frame: &mut Frame,
         v: &View<'_>,
         dynamic: &HashMap<String, Arc<Texture>>,
     ) -> Result<()> {
-        let (width, height, f, view) = (v.width, v.height, v.frame, v.view);
         if let Some(sky) = &self.skybox
             && let Some(unit) = self.unit(
                 sky,
@@ -465,42 +547,217 @@ impl Scene {
         {
             draw_skybox(frame, unit, v);
         }
-        let lights: Vec<Light> = self
-            .lights
-            .iter()
-            .map(|l| {
-                let mut light = l.light;
-                if l.space == LightSpace::World {
-                    light.position = view * light.position;
-                    light.spot_direction = view.transform_vector3(light.spot_direction);
-                }
-                light
-            })
-            .collect();
+        let lights = self.eye_lights(v.view);
+        let shadowed: Vec<usize> = v.buffers.iter().map(|b| b.light).collect();
+        let dark = |keep: &[usize]| -> Vec<Light> {
+            // Lights in `keep` lose their diffuse and specular light.
+            lights
+                .iter()
+                .enumerate()
+                .map(|(i, l)| {
+                    let mut l = *l;
+                    if keep.contains(&i) {
+                        l.diffuse = Vec4::new(0.0, 0.0, 0.0, 1.0);
+                        l.specular = Vec4::new(0.0, 0.0, 0.0, 1.0);
+                    }
+                    l
+                })
+                .collect()
+        };
+        let base_lights = dark(&shadowed);
         for (i, object) in self.objects.iter().enumerate() {
             if v.hidden.contains(&i) {
                 continue;
             }
-            let mut state = object.state.clone();
-            state.projection = v.projection;
-            let what = || match &object.name {
-                Some(name) => format!("object `{name}`'s transform"),
-                None => "an object's transform".to_string(),
+            let mut pass = Pass::normal(if object.receive_shadows {
+                &base_lights
+            } else {
+                &lights
+            });
+            // Receivers of projected shadows mark their pixels in the stencil.
+            let marks: u8 = self
+                .planar_shadows
+                .iter()
+                .enumerate()
+                .filter(|(_, p)| p.receiver == i)
+                .map(|(k, _)| plane_bit(k))
+                .fold(0, |a, b| a | b);
+            if marks != 0 && v.with_shadows {
+                pass.stencil = Some(StencilState {
+                    func: CompareFunc::Always,
+                    reference: marks,
+                    mask: 0xff,
+                    fail: StencilOp::Keep,
+                    depth_fail: StencilOp::Keep,
+                    pass: StencilOp::Replace,
+                    write_mask: marks,
+                });
+            }
+            self.draw_object(frame, v, object, &pass, dynamic)?;
+        }
+        if !v.with_shadows {
+            return Ok(());
+        }
+        for (k, ps) in self.planar_shadows.iter().enumerate() {
+            self.draw_planar_shadow(frame, v, k, ps, &lights, &dark, dynamic)?;
+        }
+        for buffer in v.buffers {
+            // Only this light's diffuse and specular light, nothing else.
+            let only: Vec<Light> = lights
+                .iter()
+                .enumerate()
+                .map(|(i, l)| {
+                    let mut l = *l;
+                    l.ambient = Vec4::new(0.0, 0.0, 0.0, 1.0);
+                    if i != buffer.light {
+                        l.diffuse = l.ambient;
+                        l.specular = l.ambient;
+                    }
+                    l
+                })
+                .collect();
+            let test = ShadowTest {
+                map: buffer.map.clone(),
+                matrix: buffer.world_to_map * v.view.inverse(),
+                pcf: buffer.pcf,
             };
-            state.modelview = finite(view * compose(&object.transform, f)?, &what())?;
-            state.viewport = Viewport::full(width, height);
-            let mut extra = Vec::with_capacity(object.units.len());
+            for (i, object) in self.objects.iter().enumerate() {
+                if v.hidden.contains(&i) || !object.receive_shadows || !object.lit {
+                    continue;
+                }
+                let mut pass = Pass::normal(&only);
+                pass.additive = true;
+                pass.shadows = vec![test.clone()];
+                self.draw_object(frame, v, object, &pass, dynamic)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// A projected shadow (digest §12): the casters' faces projected onto the
+    /// plane from the light mark the receiver's pixels (each once, through
+    /// the stencil, so overlaps do not darken twice), then the receiver is
+    /// drawn again there with that light's ambient part only — or the
+    /// projections are drawn in a constant colour.
+    #[allow(clippy::too_many_arguments)]
+    fn draw_planar_shadow(
+        &self,
+        frame: &mut Frame,
+        v: &View<'_>,
+        k: usize,
+        ps: &PlanarShadow,
+        lights: &[Light],
+        dark: &dyn Fn(&[usize]) -> Vec<Light>,
+        dynamic: &HashMap<String, Arc<Texture>>,
+    ) -> Result<()> {
+        let (plane, shadow) = (plane_bit(k), shadow_bit(k));
+        for &c in &ps.casters {
+            if v.hidden.contains(&c) {
+                continue;
+            }
+            let mut pass = Pass::normal(lights);
+            pass.premultiply = Some(ps.matrix);
+            pass.depth_func = Some(CompareFunc::Less);
+            pass.offset = Some(ps.offset);
+            pass.stencil = Some(StencilState {
+                // Where the plane is, and not yet shadowed: set the shadow bit.
+                func: CompareFunc::Equal,
+                reference: plane,
+                mask: plane | shadow,
+                fail: StencilOp::Keep,
+                depth_fail: StencilOp::Keep,
+                pass: StencilOp::Invert,
+                write_mask: shadow,
+            });
+            match ps.color {
+                Some(color) => pass.flat_color = Some(color),
+                None => pass.mask_only = true,
+            }
+            self.draw_object(frame, v, &self.objects[c], &pass, dynamic)?;
+        }
+        if ps.color.is_none() {
+            let ambient = dark(&[ps.light]);
+            let mut pass = Pass::normal(&ambient);
+            pass.depth_func = Some(CompareFunc::Lequal);
+            pass.stencil = Some(
+                StencilState::test(CompareFunc::Equal, shadow | plane).with_mask(shadow | plane),
+            );
+            self.draw_object(frame, v, &self.objects[ps.receiver], &pass, dynamic)?;
+        }
+        Ok(())
+    }
+
+    /// Draws one object's blocks with the overrides of `pass`.
+    fn draw_object(
+        &self,
+        frame: &mut Frame,
+        v: &View<'_>,
+        object: &Object,
+        pass: &Pass<'_>,
+        dynamic: &HashMap<String, Arc<Texture>>,
+    ) -> Result<()> {
+        let mut state = object.state.clone();
+        state.projection = v.projection;
+        let what = || match &object.name {
+            Some(name) => format!("object `{name}`'s transform"),
+            None => "an object's transform".to_string(),
+        };
+        let model = compose(&object.transform, v.frame)?;
+        let world = pass.premultiply.map_or(model, |m| m * model);
+        state.modelview = finite(v.view * world, &what())?;
+        state.viewport = Viewport::full(v.width, v.height);
+        state.stencil = pass.stencil;
+        state.shadows = pass.shadows.clone();
+        if let Some(func) = pass.depth_func {
+            state.depth.func = func;
+        }
+        if let Some(offset) = pass.offset {
+            state.polygon_offset = Some(offset);
+        }
+        if pass.additive {
+            // Added onto what the base pass drew, at the same depths.
+            state.depth.func = CompareFunc::Lequal;
+            state.depth.write = false;
+            state.blend = Some(Blend {
+                src: BlendFactor::One,
+                dst: BlendFactor::One,
+                color: Vec4::ZERO,
+            });
+        }
+        let plain = pass.mask_only || pass.flat_color.is_some() || pass.depth_only;
+        if plain {
+            state.lighting = None;
+            state.textures.clear();
+            state.depth.write = pass.depth_only;
+            if pass.mask_only || pass.depth_only {
+                state.color_mask = [false; 4];
+            }
+        }
+        let mut extra = Vec::with_capacity(object.units.len());
+        if !plain {
             for u in &object.units {
                 if let Some(unit) = self.unit(&u.texture, u.env, &u.setup, v, dynamic)? {
                     extra.push(unit);
                 }
             }
-            for draw in &object.draws {
+        }
+        let mut model_lighting = self.light_model;
+        if pass.additive {
+            model_lighting.ambient = Vec4::new(0.0, 0.0, 0.0, 1.0);
+        }
+        for draw in &object.draws {
+            if !plain {
+                let mut front = draw.material.unwrap_or(object.front);
+                let mut back = draw.material.unwrap_or(object.back);
+                if pass.additive {
+                    front.emission = Vec4::new(0.0, 0.0, 0.0, 1.0);
+                    back.emission = front.emission;
+                }
                 state.lighting = object.lit.then(|| Lighting {
-                    lights: lights.clone(),
-                    model: self.light_model,
-                    front: draw.material.unwrap_or(object.front),
-                    back: draw.material.unwrap_or(object.back),
+                    lights: pass.lights.to_vec(),
+                    model: model_lighting,
+                    front,
+                    back,
                 });
                 state.textures.clear();
                 if let Some(t) = &draw.texture
@@ -509,12 +766,254 @@ impl Scene {
                     state.textures.push(unit);
                 }
                 state.textures.extend(extra.iter().cloned());
-                frame.draw(&state, draw.primitive, &draw.vertices);
+            }
+            match pass.flat_color {
+                Some(color) => {
+                    let vertices: Vec<Vertex> =
+                        draw.vertices.iter().map(|x| x.color(color)).collect();
+                    frame.draw(&state, draw.primitive, &vertices);
+                }
+                None => frame.draw(&state, draw.primitive, &draw.vertices),
             }
         }
         Ok(())
     }
 
+    /// The depth buffers of the shadowed lights at frame `frame`, seen by
+    /// nothing yet (their maps and world-to-map matrices).
+    fn shadow_buffers(&self, frame: f64, renderer: &Renderer) -> Result<Vec<ShadowBuffer>> {
+        let mut out = Vec::new();
+        for (i, light) in self.lights.iter().enumerate() {
+            let Some(spec) = &light.shadow else { continue };
+            out.push(self.shadow_buffer(i, light, spec, frame, renderer)?);
+        }
+        Ok(out)
+    }
+
+    /// Renders one light's shadow buffer.
+    fn shadow_buffer(
+        &self,
+        index: usize,
+        light: &SceneLight,
+        spec: &ShadowSpec,
+        frame: f64,
+        renderer: &Renderer,
+    ) -> Result<ShadowBuffer> {
+        // Light positions are world coordinates (an eye-space light is taken
+        // at the camera's frame 0 view, like any world point).
+        let camera = compose(&self.camera.view, frame)?;
+        let world_light = match light.space {
+            LightSpace::World => light.light,
+            LightSpace::Eye => {
+                let mut l = light.light;
+                let inv = camera.inverse();
+                l.position = inv * l.position;
+                l.spot_direction = inv.transform_vector3(l.spot_direction);
+                l
+            }
+        };
+        let (centre, radius) = self.caster_bounds(frame)?;
+        let hidden: Vec<usize> = self
+            .objects
+            .iter()
+            .enumerate()
+            .filter(|(_, o)| !o.cast_shadows)
+            .map(|(i, _)| i)
+            .collect();
+        let depth_pass = |projection: Mat4, view: Mat4, size: u32| -> Result<Vec<f32>> {
+            let mut target = Target::new(size, size)?;
+            target.clear_depth(1.0);
+            let mut f = Frame::new(size, size)?;
+            let v = View {
+                projection,
+                view,
+                near_far: None,
+                width: size,
+                height: size,
+                frame,
+                hidden: &hidden,
+                buffers: &[],
+                with_shadows: false,
+            };
+            let pass = Pass {
+                depth_only: true,
+                offset: Some(spec.bias),
+                ..Pass::normal(&[])
+            };
+            for (i, object) in self.objects.iter().enumerate() {
+                if !hidden.contains(&i) {
+                    self.draw_object(&mut f, &v, object, &pass, &HashMap::new())?;
+                }
+            }
+            renderer.render(&f, &mut target)?;
+            Ok(target.depths().to_vec())
+        };
+        let p = world_light.position;
+        let kind = match spec.kind {
+            ShadowKind::Auto if p.w == 0.0 => ShadowKind::Ortho,
+            ShadowKind::Auto if world_light.spot_cutoff < 90.0 => ShadowKind::Perspective,
+            ShadowKind::Auto => ShadowKind::Cube,
+            k => k,
+        };
+        let (map, world_to_map) = match kind {
+            ShadowKind::Cube => {
+                let at = p.truncate() / p.w;
+                let far = spec
+                    .far
+                    .unwrap_or((at - centre).length() as f64 + radius as f64 * 1.01 + 0.01);
+                let near = spec.near.unwrap_or((far / 1000.0).max(0.01));
+                let projection = transform::perspective(90.0, 1.0, near, far)?;
+                let mut faces = Vec::with_capacity(6);
+                for (forward, up) in CUBE_CAMERAS {
+                    let (forward, up) = (CUBE_SPACE * forward, -(CUBE_SPACE * up));
+                    let eye = at.as_dvec3();
+                    let view = transform::look_at(
+                        eye.into(),
+                        (eye + forward.as_dvec3()).into(),
+                        up.as_dvec3().into(),
+                    )?;
+                    faces.push(depth_pass(projection, view, spec.size)?);
+                }
+                let map = ShadowMap::Cube {
+                    size: spec.size,
+                    faces,
+                    near: near as f32,
+                    far: far as f32,
+                };
+                (
+                    map,
+                    Mat4::from_mat3(CUBE_SPACE) * Mat4::from_translation(-at),
+                )
+            }
+            ShadowKind::Perspective | ShadowKind::Ortho | ShadowKind::Auto => {
+                let directional = p.w == 0.0;
+                let at = if directional {
+                    Vec3::ZERO
+                } else {
+                    p.truncate() / p.w
+                };
+                let towards =
+                    spec.center
+                        .unwrap_or(if !directional && world_light.spot_cutoff < 90.0 {
+                            at + world_light.spot_direction
+                        } else {
+                            centre
+                        });
+                let dir = if directional {
+                    -p.truncate().normalize_or_zero()
+                } else {
+                    (towards - at).normalize_or_zero()
+                };
+                let eye = if directional {
+                    centre - dir * (radius * 2.0 + 1.0)
+                } else {
+                    at
+                };
+                let up = spec.up.unwrap_or(if dir.cross(Vec3::Y).length() < 1e-3 {
+                    Vec3::Z
+                } else {
+                    Vec3::Y
+                });
+                let view = transform::look_at(
+                    eye.as_dvec3().into(),
+                    (eye + dir).as_dvec3().into(),
+                    up.as_dvec3().into(),
+                )?;
+                let dist = (centre - eye).length() as f64;
+                let projection = if kind == ShadowKind::Ortho {
+                    let r = f64::from(radius) * 1.01 + 1e-3;
+                    let near = spec.near.unwrap_or((dist - r).max(1e-3));
+                    let far = spec.far.unwrap_or(dist + r);
+                    transform::ortho(-r, r, -r, r, near, far)?
+                } else {
+                    let fovy = spec.fovy.unwrap_or(if world_light.spot_cutoff < 90.0 {
+                        (2.0 * f64::from(world_light.spot_cutoff) + 2.0).min(170.0)
+                    } else {
+                        (2.0 * (f64::from(radius) / dist.max(1e-6))
+                            .clamp(0.0, 0.99)
+                            .asin()
+                            .to_degrees()
+                            + 2.0)
+                            .min(170.0)
+                    });
+                    let far = spec.far.unwrap_or(dist + f64::from(radius) * 1.01 + 0.01);
+                    let near = spec
+                        .near
+                        .unwrap_or(((dist - f64::from(radius)) * 0.9).max(far / 1000.0));
+                    transform::perspective(fovy, 1.0, near, far)?
+                };
+                let depth = depth_pass(projection, view, spec.size)?;
+                let map = ShadowMap::Planar {
+                    width: spec.size,
+                    height: spec.size,
+                    depth,
+                };
+                (map, crate::shadow::bias_matrix() * projection * view)
+            }
+        };
+        Ok(ShadowBuffer {
+            light: index,
+            map: Arc::new(map),
+            world_to_map,
+            pcf: spec.pcf,
+        })
+    }
+
+    /// A sphere around every object that casts or receives shadows, in world
+    /// coordinates at frame `frame`.
+    fn caster_bounds(&self, frame: f64) -> Result<(Vec3, f32)> {
+        let (mut lo, mut hi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
+        for object in &self.objects {
+            let m = compose(&object.transform, frame)?;
+            for d in &object.draws {
+                for vx in &d.vertices {
+                    let p = m * vx.position;
+                    if p.w != 0.0 {
+                        let p = p.truncate() / p.w;
+                        lo = lo.min(p);
+                        hi = hi.max(p);
+                    }
+                }
+            }
+        }
+        if !lo.is_finite() || !hi.is_finite() {
+            return Ok((Vec3::ZERO, 1.0));
+        }
+        let centre = 0.5 * (lo + hi);
+        Ok((centre, (0.5 * (hi - lo).length()).max(1e-3)))
+    }
+
+    /// The depth buffer of light `light` as a grey picture (linear depth:
+    /// near black, far white; a cube map as a horizontal cross).
+    pub fn shadow_map_view(
+        &self,
+        light: usize,
+        options: &RenderOptions,
+        renderer: &Renderer,
+    ) -> Result<TexImage> {
+        let index = self
+            .lights
+            .iter()
+            .enumerate()
+            .filter(|(_, l)| l.shadow.is_some())
+            .map(|(i, _)| i)
+            .nth(light)
+            .ok_or_else(|| {
+                Error::Parameter(format!(
+                    "the scene has {} lights with shadow buffers, so there is no shadow map {light}",
+                    self.lights.iter().filter(|l| l.shadow.is_some()).count()
+                ))
+            })?;
+        let l = &self.lights[index];
+        let buffer = self.shadow_buffer(
+            index,
+            l,
+            l.shadow.as_ref().expect("a shadowed light"),
+            options.frame,
+            renderer,
+        )?;
+        Ok(buffer.map.picture())
+    }
     /// A texture unit as the view `v` needs it; `None` for a rendered cube
     /// map not rendered yet (a map seen while making an earlier one).
     fn unit(
@@ -587,6 +1086,68 @@ struct View<'a> {
     frame: f64,
     /// Indices of objects not drawn.
     hidden: &'a [usize],
+    /// The shadow buffers this view tests against.
+    buffers: &'a [ShadowBuffer],
+    /// Whether projected shadows and shadow buffers are drawn.
+    with_shadows: bool,
+}
+
+/// How one pass draws an object: the lights, and what it overrides.
+#[derive(Clone)]
+struct Pass<'a> {
+    lights: &'a [Light],
+    stencil: Option<StencilState>,
+    shadows: Vec<ShadowTest>,
+    depth_func: Option<CompareFunc>,
+    offset: Option<PolygonOffset>,
+    /// World-space matrix applied before the object's own (a projection
+    /// onto a shadow plane).
+    premultiply: Option<Mat4>,
+    /// Added onto the base pass (ONE, ONE, LEQUAL, no depth writes).
+    additive: bool,
+    /// No colour, lighting or texture: only the stencil (and depth test).
+    mask_only: bool,
+    /// No colour, lighting or texture: depth only, written.
+    depth_only: bool,
+    /// Unlit and untextured, in this colour.
+    flat_color: Option<Vec4>,
+}
+
+impl<'a> Pass<'a> {
+    fn normal(lights: &'a [Light]) -> Self {
+        Pass {
+            lights,
+            stencil: None,
+            shadows: Vec::new(),
+            depth_func: None,
+            offset: None,
+            premultiply: None,
+            additive: false,
+            mask_only: false,
+            depth_only: false,
+            flat_color: None,
+        }
+    }
+}
+
+/// Projected shadow k's stencil bits: the receiver's pixels, and the
+/// shadowed ones (four projected shadows fit in 8 bits).
+fn plane_bit(k: usize) -> u8 {
+    1 << (2 * k)
+}
+
+fn shadow_bit(k: usize) -> u8 {
+    2 << (2 * k)
+}
+
+/// A light's shadow buffer at one frame.
+#[derive(Clone, Debug)]
+struct ShadowBuffer {
+    light: usize,
+    map: Arc<ShadowMap>,
+    /// World coordinates to the map's (see `ShadowTest::matrix`).
+    world_to_map: Mat4,
+    pcf: u32,
 }
 
 /// The skybox: a cube around the eye, turned with the camera but never

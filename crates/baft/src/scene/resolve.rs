@@ -18,8 +18,8 @@ use glam::{DVec3, Mat4, Vec3, Vec4};
 use super::format as f;
 use super::source::{KeyPath, Source};
 use super::{
-    Camera, DynamicCube, LightSpace, Object, ObjectDraw, Op, Projection, Scene, SceneLight,
-    SceneTexture, TexSpace, UnitSetup,
+    Camera, DynamicCube, LightSpace, Object, ObjectDraw, Op, PlanarShadow, Projection, Scene,
+    SceneLight, SceneTexture, ShadowKind, ShadowSpec, TexSpace, UnitSetup,
 };
 use crate::error::{Error, Result};
 use crate::light::{Light, LightModel, Material};
@@ -195,7 +195,22 @@ impl Resolver<'_> {
                 dynamic.push(t.clone());
             }
         }
+        if file.planar_shadows.len() > 4 {
+            return Err(self.err(
+                &root.key("planar_shadows").index(4),
+                "a scene has at most 4 projected shadows",
+            ));
+        }
+        let planar_shadows = file
+            .planar_shadows
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                self.planar_shadow(p, &lights, &objects, &root.key("planar_shadows").index(i))
+            })
+            .collect::<Result<Vec<_>>>()?;
         Ok(Scene {
+            planar_shadows,
             file: self.src.file.to_path_buf(),
             size,
             background,
@@ -726,7 +741,158 @@ impl Resolver<'_> {
                 ));
             }
         };
-        Ok(SceneLight { light, space })
+        let shadow = match &l.shadow {
+            None | Some(f::LightShadow::On(false)) => None,
+            Some(f::LightShadow::On(true)) => Some(self.shadow_spec(None, &at.key("shadow"))?),
+            Some(f::LightShadow::Table(t)) => Some(self.shadow_spec(Some(t), &at.key("shadow"))?),
+        };
+        Ok(SceneLight {
+            light,
+            space,
+            shadow,
+        })
+    }
+
+    fn shadow_spec(&self, t: Option<&f::ShadowTable>, at: &KeyPath) -> Result<ShadowSpec> {
+        let empty = f::ShadowTable {
+            size: None,
+            kind: None,
+            bias: None,
+            pcf: None,
+            fovy: None,
+            near: None,
+            far: None,
+            center: None,
+            up: None,
+        };
+        let t = t.unwrap_or(&empty);
+        let size = t.size.unwrap_or(1024);
+        if !(1..=8192).contains(&size) {
+            return Err(self.err(
+                &at.key("size"),
+                format!("a shadow buffer of {size}x{size} is not 1 to 8192 on a side"),
+            ));
+        }
+        let kind = match t.kind.as_deref() {
+            None | Some("auto") => ShadowKind::Auto,
+            Some("perspective") => ShadowKind::Perspective,
+            Some("ortho") => ShadowKind::Ortho,
+            Some("cube") => ShadowKind::Cube,
+            Some(other) => {
+                return Err(self.err(
+                    &at.key("kind"),
+                    format!("unknown shadow buffer kind `{other}`; expected auto, perspective, ortho or cube"),
+                ));
+            }
+        };
+        let [factor, units] = t.bias.unwrap_or([1.5, 2.0]);
+        let pcf = t.pcf.unwrap_or(1);
+        if !(1..=8).contains(&pcf) {
+            return Err(self.err(&at.key("pcf"), "pcf must be 1 to 8 (samples on a side)"));
+        }
+        let opt = |key: &str, v: Option<f64>| v.map(|x| self.finite(&at.key(key), x)).transpose();
+        let fovy = opt("fovy", t.fovy)?;
+        if let Some(f) = fovy
+            && !(f > 0.0 && f < 180.0)
+        {
+            return Err(self.err(&at.key("fovy"), "fovy must be between 0 and 180 degrees"));
+        }
+        let (near, far) = (opt("near", t.near)?, opt("far", t.far)?);
+        if let (Some(n), Some(f)) = (near, far)
+            && !(n > 0.0 && f > n)
+        {
+            return Err(self.err(&at.key("near"), "near and far must satisfy 0 < near < far"));
+        }
+        Ok(ShadowSpec {
+            size,
+            kind,
+            bias: PolygonOffset {
+                factor: self.f32(&at.key("bias").index(0), factor)?,
+                units: self.f32(&at.key("bias").index(1), units)?,
+            },
+            pcf,
+            fovy,
+            near,
+            far,
+            center: t
+                .center
+                .map(|c| self.vec3(&at.key("center"), c))
+                .transpose()?
+                .map(|c| c.as_vec3()),
+            up: t
+                .up
+                .map(|c| self.vec3(&at.key("up"), c))
+                .transpose()?
+                .map(|c| c.as_vec3()),
+        })
+    }
+
+    fn planar_shadow(
+        &self,
+        p: &f::PlanarShadow,
+        lights: &[SceneLight],
+        objects: &[Object],
+        at: &KeyPath,
+    ) -> Result<PlanarShadow> {
+        let light = lights.get(p.light).ok_or_else(|| {
+            self.err(
+                &at.key("light"),
+                format!(
+                    "there is no light {} (the scene has {})",
+                    p.light,
+                    lights.len()
+                ),
+            )
+        })?;
+        if light.space != LightSpace::World {
+            return Err(self.err(
+                &at.key("light"),
+                "a projected shadow needs a light in world space",
+            ));
+        }
+        let index_of = |key: KeyPath, name: &str| {
+            objects
+                .iter()
+                .position(|o| o.name.as_deref() == Some(name))
+                .ok_or_else(|| {
+                    let names: Vec<&str> =
+                        objects.iter().filter_map(|o| o.name.as_deref()).collect();
+                    self.err(
+                        &key,
+                        format!("no object named `{name}` (named: {})", names.join(", ")),
+                    )
+                })
+        };
+        let receiver = index_of(at.key("receiver"), &p.receiver)?;
+        let casters = match &p.casters {
+            Some(names) => names
+                .iter()
+                .enumerate()
+                .map(|(i, n)| index_of(at.key("casters").index(i), n))
+                .collect::<Result<Vec<_>>>()?,
+            None => (0..objects.len()).filter(|&i| i != receiver).collect(),
+        };
+        let point = self.vec3(&at.key("plane").key("point"), p.plane.point)?;
+        let normal = self.vec3(&at.key("plane").key("normal"), p.plane.normal)?;
+        let matrix = crate::shadow::planar_shadow(light.light.position.as_dvec4(), point, normal)
+            .map_err(|e| self.err(&at.key("plane"), e.to_string()))?;
+        let color = p
+            .color
+            .as_ref()
+            .map(|c| self.unit_color(&at.key("color"), c))
+            .transpose()?;
+        let [factor, units] = p.offset.unwrap_or([-1.0, -1.0]);
+        Ok(PlanarShadow {
+            light: p.light,
+            receiver,
+            casters,
+            matrix,
+            color,
+            offset: PolygonOffset {
+                factor: self.f32(&at.key("offset").index(0), factor)?,
+                units: self.f32(&at.key("offset").index(1), units)?,
+            },
+        })
     }
 
     fn material(&self, m: &f::Material, at: &KeyPath) -> Result<Material> {
@@ -1348,6 +1514,8 @@ impl Resolver<'_> {
             transform,
             state,
             lit: o.lighting.unwrap_or(scene_lit),
+            cast_shadows: o.cast_shadows.unwrap_or(true),
+            receive_shadows: o.receive_shadows.unwrap_or(true),
             env,
             unit0,
             units,
