@@ -27,6 +27,14 @@ render examples/chrome.toml -o "$out/chrome.png"
 render examples/dynamic-cubemap.toml -o "$out/dynamic-cubemap.png"
 render examples/reflection-vs-texture.toml --frame 0 -o "$out/reflection-vs-texture-0.png"
 render examples/reflection-vs-texture.toml --frame 40 -o "$out/reflection-vs-texture-40.png"
-for scene in quad_fakesphere cube_t0 floor_nearest floor_linear floor_mipmap floor_mandrill_mipmap wrap_modes sphere_modulate cylinder_wrap spheremap_env cubemap_reflect; do
+render examples/shadows.toml -o "$out/shadows.png"
+render examples/shadows.toml --view shadow-map=0 -o "$out/shadows-buffer-spot.png"
+render examples/shadow-acne.toml -o "$out/shadow-acne-bias.png"
+# The same scene without depth bias, to show the acne it prevents.
+mkdir -p target/pictures
+sed 's/bias = \[1.5, 2.0\]/bias = [0.0, 0.0]/' examples/shadow-acne.toml > examples/.acne-no-bias.toml
+render examples/.acne-no-bias.toml -o "$out/shadow-acne-no-bias.png"
+rm examples/.acne-no-bias.toml
+for scene in quad_fakesphere cube_t0 floor_nearest floor_linear floor_mipmap floor_mandrill_mipmap wrap_modes sphere_modulate cylinder_wrap spheremap_env cubemap_reflect shadow_planar shadow_map; do
   render "examples/reference/$scene.toml" -o "$out/reference-$scene.png"
 done

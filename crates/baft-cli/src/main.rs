@@ -98,6 +98,11 @@ struct RenderArgs {
     /// Worker threads (0: one per core). The image is the same for any number.
     #[arg(long, value_name = "N", default_value_t = 0)]
     threads: usize,
+    /// Write a view of one stage instead of the picture: `shadow-map[=N]`, the
+    /// depth buffer of the N-th shadowed light (0 if not given), near black,
+    /// far white.
+    #[arg(long, value_name = "VIEW")]
+    view: Option<String>,
 }
 
 fn parse_size(text: &str) -> Result<(u32, u32), String> {
@@ -190,6 +195,27 @@ fn render(args: RenderArgs) -> baft::Result<()> {
         size: args.size,
         frame,
     };
+    if let Some(view) = &args.view {
+        let (name, arg) = view.split_once('=').unwrap_or((view.as_str(), ""));
+        return match name {
+            "shadow-map" => {
+                let light = if arg.is_empty() {
+                    0
+                } else {
+                    arg.parse::<usize>().map_err(|_| {
+                        baft::Error::Parameter(format!(
+                            "--view shadow-map={arg}: the light is a number, the index of a shadowed light"
+                        ))
+                    })?
+                };
+                let picture = scene.shadow_map_view(light, &options, &renderer)?;
+                baft::output::save_png_image(&picture, &args.output)
+            }
+            other => Err(baft::Error::Parameter(format!(
+                "unknown view `{other}`; the views are: shadow-map[=LIGHT]"
+            ))),
+        };
+    }
     let target = scene.render(&options, &renderer)?;
     baft::output::save_png(&target, &args.output)
 }

@@ -463,3 +463,30 @@ fn cubemap_writes_six_faces() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("not a point"));
 }
+
+#[test]
+fn the_shadow_map_view_writes_the_lights_depth_buffer() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("depth.png");
+    let o = baft(&[
+        "render",
+        "examples/reference/shadow_map.toml",
+        "--view",
+        "shadow-map=0",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let img = image::open(&out).unwrap().to_luma8();
+    assert_eq!(img.dimensions(), (512, 512), "the buffer's own size");
+    let distinct: std::collections::BTreeSet<u8> = img.pixels().map(|p| p.0[0]).collect();
+    assert!(distinct.len() > 50, "a depth picture, not a flat one");
+    let case = Case::new(&good_quad());
+    let msg = case.fails(&["--view", "shadow-map=3"]);
+    assert!(msg.contains("no shadow map 3"), "{msg}");
+    let msg = case.fails(&["--view", "normals"]);
+    assert!(
+        msg.contains("unknown view `normals`") && msg.contains("shadow-map"),
+        "{msg}"
+    );
+}

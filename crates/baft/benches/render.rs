@@ -33,6 +33,7 @@ fn frames(c: &mut Criterion) {
         ),
         ("spot", "examples/spot.toml"),
         ("environment-teapot", "examples/environment-map.toml"),
+        ("shadows", "examples/shadows.toml"),
     ];
     let pixels = u64::from(SIZE.0 * SIZE.1);
     for (group_name, per_frame, samples) in [("mpixels", pixels, 30), ("fps", 1, 10)] {

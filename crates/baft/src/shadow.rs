@@ -101,7 +101,7 @@ impl ShadowMap {
                 height,
                 depth,
             } => {
-                if !(coord.w > 0.0) {
+                if coord.w.is_nan() || coord.w <= 0.0 {
                     return 1.0;
                 }
                 let p = coord.truncate() / coord.w;
