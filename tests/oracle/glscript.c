@@ -76,6 +76,8 @@ static const struct {
     E(GL_POLYGON_OFFSET_FILL) E(GL_POLYGON_OFFSET_LINE) E(GL_POLYGON_OFFSET_POINT)
     E(GL_FOG) E(GL_DITHER) E(GL_MULTISAMPLE) E(GL_SCISSOR_TEST) E(GL_STENCIL_TEST)
     E(GL_POINT_SMOOTH) E(GL_LINE_SMOOTH) E(GL_POLYGON_SMOOTH)
+    /* stencil operations (GL_ZERO, GL_REPLACE: elsewhere) */
+    E(GL_KEEP) E(GL_INCR) E(GL_DECR) E(GL_INVERT) E(GL_INCR_WRAP) E(GL_DECR_WRAP)
     /* matrix modes */
     E(GL_MODELVIEW) E(GL_PROJECTION) E(GL_TEXTURE)
     /* texture targets */
@@ -798,6 +800,7 @@ enum {
     C_ALPHAFUNC, C_LIGHTFV, C_LIGHTF, C_LIGHTMODELFV, C_LIGHTMODELF, C_LIGHTMODELI, C_MATERIALFV,
     C_MATERIALF, C_COLORMATERIAL, C_HINT, C_POLYGONMODE, C_TEXGENI, C_TEXGENFV, C_LINEWIDTH,
     C_POINTSIZE, C_COLORMASK, C_FOGI, C_FOGF, C_FOGFV, C_COPYTEXIMAGE2D, C_FINISH, C_FLUSH,
+    C_STENCILFUNC, C_STENCILOP, C_STENCILMASK, C_CLEARSTENCIL,
     C_TEXIMAGE, C_TEX_CHECKER, C_TEX_FAKESPHERE, C_TEX_RGBA_TEST, C_TEX_LUM_TEST, C_MIPMAPS_BOX, C_MESH,
 };
 
@@ -887,6 +890,10 @@ static const CmdDef g_cmds[] = {
     {"glFogf", "eF", C_FOGF, 0},
     {"glFogfv", "e*", C_FOGFV, 0},
     {"glCopyTexImage2D", "eieiiiii", C_COPYTEXIMAGE2D, 0},
+    {"glStencilFunc", "eii", C_STENCILFUNC, 0},
+    {"glStencilOp", "eee", C_STENCILOP, 0},
+    {"glStencilMask", "i", C_STENCILMASK, 0},
+    {"glClearStencil", "i", C_CLEARSTENCIL, 0},
     {"glFinish", "", C_FINISH, 0},
     {"glFlush", "", C_FLUSH, 0},
     {"teximage", "eiso", C_TEXIMAGE, 0},
@@ -1055,6 +1062,10 @@ static void run(const CmdDef *c, const Args *a, char **tok)
         glCopyTexImage2D((GLenum)I[0], (GLint)I[1], (GLenum)I[2], (GLint)I[3], (GLint)I[4], (GLsizei)I[5],
                          (GLsizei)I[6], (GLint)I[7]);
         break;
+    case C_STENCILFUNC: glStencilFunc((GLenum)I[0], (GLint)I[1], (GLuint)I[2]); break;
+    case C_STENCILOP: glStencilOp((GLenum)I[0], (GLenum)I[1], (GLenum)I[2]); break;
+    case C_STENCILMASK: glStencilMask((GLuint)I[0]); break;
+    case C_CLEARSTENCIL: glClearStencil((GLint)I[0]); break;
     case C_FINISH: glFinish(); break;
     case C_FLUSH: glFlush(); break;
     case C_TEXIMAGE: {
