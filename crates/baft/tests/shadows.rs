@@ -181,3 +181,80 @@ fn bad_shadow_setups_are_refused() {
     let msg = load_err(&floor(30.0, "shadow = { size = 0 }", ""));
     assert!(msg.contains("lights[0].shadow.size"), "{msg}");
 }
+
+/// A point light that must see all around keeps six buffers (a cube): an
+/// occluder on each side of it shadows the walls behind it, and the walls
+/// elsewhere stay lit.
+#[test]
+fn a_point_light_casts_shadows_all_around() {
+    let text = r#"
+[output]
+size = [192, 192]
+[camera]
+perspective = { fovy = 100.0, near = 0.05, far = 20.0 }
+look_at = { eye = EYE, center = DIR, up = UP }
+[lighting]
+ambient = [0.0, 0.0, 0.0]
+[[lights]]
+type = "point"
+position = [0.0, 0.0, 0.0]
+ambient = [0.1, 0.1, 0.1]
+diffuse = [0.9, 0.9, 0.9]
+specular = [0.0, 0.0, 0.0]
+shadow = { size = 256 }
+[materials.white]
+ambient = [1.0, 1.0, 1.0]
+diffuse = [1.0, 1.0, 1.0]
+[[objects]]
+name = "room"
+material = "white"
+cast_shadows = false
+transform = [{ scale = 4.0 }]
+cube = {}
+[[objects]]
+name = "blocker +x"
+material = "white"
+receive_shadows = false
+transform = [{ translate = [1.5, 0.0, 0.0] }, { scale = 0.3 }]
+cube = {}
+[[objects]]
+name = "blocker -z"
+material = "white"
+receive_shadows = false
+transform = [{ translate = [0.0, 0.0, -1.5] }, { scale = 0.3 }]
+cube = {}
+"#;
+    // The room's faces point outwards: seen from inside they are back faces,
+    // which two-sided lighting lights with the normal turned inwards.
+    let text = text.replace("[lighting]\n", "[lighting]\ntwo_side = true\n");
+    // The camera stands 2 behind the light, looking through it at a wall 4
+    // beyond: a blocker ±0.3 wide at 1.5 from the light hides ±0.51 of the
+    // wall from the camera, but shadows ±0.8 of it — a ring of shadow
+    // around the blocker's image, 6.8 to 10.7 pixels from the centre.
+    let look = |eye: &str, dir: &str, up: &str| {
+        let t = render(
+            &text
+                .replace("EYE", eye)
+                .replace("DIR", dir)
+                .replace("UP", up),
+        );
+        (t.pixel(96 + 9, 96)[0], t.pixel(96, 30)[0])
+    };
+    for (eye, dir) in [
+        ("[-2.0, 0.0, 0.0]", "[4.0, 0.0, 0.0]"),
+        ("[0.0, 0.0, 2.0]", "[0.0, 0.0, -4.0]"),
+    ] {
+        let (ring, far) = look(eye, dir, "[0.0, 1.0, 0.0]");
+        assert!(
+            ring < 60,
+            "looking at {dir}: the wall in the blocker's shadow: {ring}"
+        );
+        assert!(
+            far > 100,
+            "looking at {dir}: the wall far from it is lit: {far}"
+        );
+    }
+    // Where no blocker stands (down, through the light): lit.
+    let (ring, _) = look("[0.0, 2.0, 0.0]", "[0.0, -4.0, 0.0]", "[0.0, 0.0, 1.0]");
+    assert!(ring > 100, "{ring}");
+}
