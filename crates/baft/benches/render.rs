@@ -52,6 +52,7 @@ fn frames(c: &mut Criterion) {
                         let options = RenderOptions {
                             size: Some(SIZE),
                             frame,
+                            ..RenderOptions::default()
                         };
                         scene.render(&options, &renderer).expect("renders")
                     })

@@ -27,6 +27,7 @@ fn every_example_renders_a_picture() {
         let options = RenderOptions {
             size: Some((96, 64)),
             frame: 3.0,
+            ..RenderOptions::default()
         };
         let target = scene
             .render(&options, &renderer)

@@ -21,7 +21,15 @@ fn oracle(name: &str) {
         .lines()
         .find_map(|l| l.strip_prefix("# oracle-frame = "))
         .map_or(0.0, |n| n.trim().parse().expect("a frame number"));
-    let target = render_with(&scene, 2, RenderOptions { size: None, frame });
+    let target = render_with(
+        &scene,
+        2,
+        RenderOptions {
+            size: None,
+            frame,
+            ..RenderOptions::default()
+        },
+    );
     let png = repo().join(format!("tests/reference/oracle/{name}.png"));
     if EXACT.contains(&name) {
         let (_, _, expected) = common::read_png(&png);

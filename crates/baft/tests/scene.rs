@@ -128,6 +128,7 @@ cube = { half = 1.0 }
         RenderOptions {
             size: Some((128, 64)),
             frame: 0.0,
+            ..RenderOptions::default()
         },
     );
     let lit: usize = (0..128).filter(|&x| wide.pixel(x, 32)[0] == 255).count();
@@ -164,6 +165,7 @@ filter = "nearest"
         RenderOptions {
             size: None,
             frame: 8.0,
+            ..RenderOptions::default()
         },
     );
     let posed = render_text(dir.path(), &text("", 30.0), RenderOptions::default());

@@ -304,12 +304,50 @@ pub struct ObjectDraw {
     pub vertices: Vec<Vertex>,
 }
 
-/// How to render a scene: the size (or the scene's own), and when.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// How to render a scene: the size (or the scene's own), when, and what an
+/// interactive viewer changes.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RenderOptions {
     pub size: Option<(u32, u32)>,
     /// The frame (fractional frames interpolate the rates).
     pub frame: f64,
+    /// Extra rotations in degrees about the world's x and y axes, applied to
+    /// every object (the lecture's xAngle and yAngle turned by its keys).
+    pub spin: [f64; 2],
+    /// 1 is the camera's own view; 2 halves its field of view (or extent).
+    pub zoom: f64,
+    /// Filters, wrap mode and environment forced on the objects' textures.
+    pub textures: TextureOverride,
+}
+
+impl Default for RenderOptions {
+    fn default() -> Self {
+        RenderOptions {
+            size: None,
+            frame: 0.0,
+            spin: [0.0; 2],
+            zoom: 1.0,
+            textures: TextureOverride::default(),
+        }
+    }
+}
+
+/// A texture filter as a viewer cycles through them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FilterChoice {
+    Nearest,
+    Linear,
+    /// LINEAR magnification, LINEAR_MIPMAP_LINEAR minification (the texture
+    /// must have mip levels: see [`Scene::ensure_mipmaps`]).
+    Trilinear,
+}
+
+/// State forced on every object's textures (unit 0's environment only).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct TextureOverride {
+    pub filter: Option<FilterChoice>,
+    pub wrap: Option<crate::texture::Wrap>,
+    pub env: Option<TexEnvMode>,
 }
 
 impl Scene {
@@ -330,8 +368,25 @@ impl Scene {
         seconds * self.fps
     }
 
-    /// The camera's projection for a `width`x`height` image.
-    fn projection(&self, width: u32, height: u32) -> Result<Mat4> {
+    /// The camera's projection for a `width`x`height` image, zoomed.
+    fn projection(&self, width: u32, height: u32, zoom: f64) -> Result<Mat4> {
+        let zoom = if zoom > 0.0 && zoom.is_finite() {
+            zoom
+        } else {
+            1.0
+        };
+        let shrink = |b: [f64; 6]| {
+            let [l, r, bo, t, n, f] = b;
+            let (cx, cy) = ((l + r) / 2.0, (bo + t) / 2.0);
+            [
+                cx + (l - cx) / zoom,
+                cx + (r - cx) / zoom,
+                cy + (bo - cy) / zoom,
+                cy + (t - cy) / zoom,
+                n,
+                f,
+            ]
+        };
         Ok(match self.camera.projection {
             Projection::Identity => Mat4::IDENTITY,
             Projection::Perspective {
@@ -340,13 +395,19 @@ impl Scene {
                 near,
                 far,
             } => transform::perspective(
-                fovy,
+                (2.0 * ((fovy / 2.0).to_radians().tan() / zoom).atan()).to_degrees(),
                 aspect.unwrap_or(f64::from(width) / f64::from(height)),
                 near,
                 far,
             )?,
-            Projection::Frustum([l, r, b, t, n, fa]) => transform::frustum(l, r, b, t, n, fa)?,
-            Projection::Ortho([l, r, b, t, n, fa]) => transform::ortho(l, r, b, t, n, fa)?,
+            Projection::Frustum(b) => {
+                let [l, r, bo, t, n, fa] = shrink(b);
+                transform::frustum(l, r, bo, t, n, fa)?
+            }
+            Projection::Ortho(b) => {
+                let [l, r, bo, t, n, fa] = shrink(b);
+                transform::ortho(l, r, bo, t, n, fa)?
+            }
         })
     }
 
@@ -371,7 +432,7 @@ impl Scene {
         let mut frame = Frame::new(width, height)?;
         let buffers = self.shadow_buffers(options.frame, renderer)?;
         let view = View {
-            projection: self.projection(width, height)?,
+            projection: self.projection(width, height, options.zoom)?,
             view: finite(
                 compose(&self.camera.view, options.frame)?,
                 "the camera's view",
@@ -383,9 +444,38 @@ impl Scene {
             hidden: &[],
             buffers: &buffers,
             with_shadows: true,
+            spin: options.spin,
+            textures: options.textures,
         };
         self.draw_view(&mut frame, &view, &dynamic)?;
         Ok((frame, target))
+    }
+
+    /// Gives every 2-D texture of the scene's objects that has one level a
+    /// box-filtered mip chain, so a viewer can switch them to a mipmap
+    /// filter. (Textures shared between objects stay shared.)
+    pub fn ensure_mipmaps(&mut self) {
+        let mut done: HashMap<*const Texture, Arc<Texture>> = HashMap::new();
+        let mut fix = |t: &mut SceneTexture| {
+            if t.texture.kind() == TextureKind::TwoD && t.texture.levels().len() == 1 {
+                let key = Arc::as_ptr(&t.texture);
+                let full = done
+                    .entry(key)
+                    .or_insert_with(|| Arc::new((*t.texture).clone().with_box_mipmaps()))
+                    .clone();
+                t.texture = full;
+            }
+        };
+        for object in &mut self.objects {
+            for draw in &mut object.draws {
+                if let Some(t) = &mut draw.texture {
+                    fix(t);
+                }
+            }
+            for unit in &mut object.units {
+                fix(&mut unit.texture);
+            }
+        }
     }
 
     /// Renders the scene at `options` with `renderer`.
@@ -465,6 +555,8 @@ impl Scene {
                 hidden: &hidden,
                 buffers: &[],
                 with_shadows: false,
+                spin: [0.0; 2],
+                textures: TextureOverride::default(),
             };
             self.draw_view(&mut f, &v, dynamic)?;
             renderer.render(&f, &mut target)?;
@@ -702,7 +794,12 @@ impl Scene {
             Some(name) => format!("object `{name}`'s transform"),
             None => "an object's transform".to_string(),
         };
-        let model = compose(&object.transform, v.frame)?;
+        let mut model = compose(&object.transform, v.frame)?;
+        if v.spin != [0.0; 2] {
+            model = transform::rotation(v.spin[0], [1.0, 0.0, 0.0])
+                * transform::rotation(v.spin[1], [0.0, 1.0, 0.0])
+                * model;
+        }
         let world = pass.premultiply.map_or(model, |m| m * model);
         state.modelview = finite(v.view * world, &what())?;
         state.viewport = Viewport::full(v.width, v.height);
@@ -760,8 +857,12 @@ impl Scene {
                     back,
                 });
                 state.textures.clear();
+                let mut env = object.env;
+                if let Some(mode) = v.textures.env {
+                    env.mode = mode;
+                }
                 if let Some(t) = &draw.texture
-                    && let Some(unit) = self.unit(t, object.env, &object.unit0, v, dynamic)?
+                    && let Some(unit) = self.unit(t, env, &object.unit0, v, dynamic)?
                 {
                     state.textures.push(unit);
                 }
@@ -834,6 +935,8 @@ impl Scene {
                 hidden: &hidden,
                 buffers: &[],
                 with_shadows: false,
+                spin: [0.0; 2],
+                textures: TextureOverride::default(),
             };
             let pass = Pass {
                 depth_only: true,
@@ -1032,7 +1135,23 @@ impl Scene {
             },
         };
         let cube = texture.kind() == TextureKind::Cube;
-        let mut unit = TextureUnit::new(texture, t.sampler);
+        let mut sampler = t.sampler;
+        let o = v.textures;
+        if let Some(filter) = o.filter {
+            use crate::texture::{MagFilter, MinFilter};
+            (sampler.mag_filter, sampler.min_filter) = match filter {
+                FilterChoice::Nearest => (MagFilter::Nearest, MinFilter::Nearest),
+                FilterChoice::Linear => (MagFilter::Linear, MinFilter::Linear),
+                FilterChoice::Trilinear => (MagFilter::Linear, MinFilter::LinearMipmapLinear),
+            };
+        }
+        if let Some(wrap) = o.wrap
+            && !cube
+        {
+            sampler.wrap_s = wrap;
+            sampler.wrap_t = wrap;
+        }
+        let mut unit = TextureUnit::new(texture, sampler);
         unit.env = env;
         unit.seamless = t.seamless;
         unit.texgen = setup.texgen;
@@ -1090,6 +1209,9 @@ struct View<'a> {
     buffers: &'a [ShadowBuffer],
     /// Whether projected shadows and shadow buffers are drawn.
     with_shadows: bool,
+    /// Extra rotations about x and y for every object (degrees).
+    spin: [f64; 2],
+    textures: TextureOverride,
 }
 
 /// How one pass draws an object: the lights, and what it overrides.

@@ -1,0 +1,83 @@
+//! `baft render`: one frame of a scene to a PNG file.
+
+use std::path::PathBuf;
+
+use baft::Renderer;
+use baft::scene::{RenderOptions, Scene};
+
+use crate::{finite, parse_size};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The scene file (TOML).
+    pub scene: PathBuf,
+    /// Where to write the PNG (replaced atomically: never left half-written).
+    #[arg(short, long, value_name = "OUT.png")]
+    output: PathBuf,
+    /// Image size, overriding the scene's, e.g. 1920x1080.
+    #[arg(long, value_name = "WxH", value_parser = parse_size)]
+    size: Option<(u32, u32)>,
+    /// Animation frame to render (animated transforms advance by their rate per frame).
+    #[arg(long, value_name = "N", conflicts_with = "time")]
+    frame: Option<f64>,
+    /// Animation time in seconds (frame = time × the scene's fps).
+    #[arg(long, value_name = "T")]
+    time: Option<f64>,
+    /// Worker threads (0: one per core). The image is the same for any number.
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    threads: usize,
+    /// Write a view of one stage instead of the picture: `shadow-map[=N]`, the
+    /// depth buffer of the N-th shadowed light (0 if not given), near black,
+    /// far white.
+    #[arg(long, value_name = "VIEW")]
+    view: Option<String>,
+}
+
+pub fn run(args: Args) -> baft::Result<()> {
+    let ext = args
+        .output
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    if ext.as_deref() != Some("png") {
+        return Err(baft::Error::Parameter(format!(
+            "cannot write {}: baft render writes PNG files (name the output *.png)",
+            args.output.display()
+        )));
+    }
+    let scene = Scene::load(&args.scene)?;
+    let frame = match (args.frame, args.time) {
+        (Some(f), _) => finite("--frame", f)?,
+        (None, Some(t)) => scene.frame_at(finite("--time", t)?),
+        (None, None) => 0.0,
+    };
+    let renderer = Renderer::new(args.threads)?;
+    let options = RenderOptions {
+        size: args.size,
+        frame,
+        ..RenderOptions::default()
+    };
+    if let Some(view) = &args.view {
+        let (name, arg) = view.split_once('=').unwrap_or((view.as_str(), ""));
+        return match name {
+            "shadow-map" => {
+                let light = if arg.is_empty() {
+                    0
+                } else {
+                    arg.parse::<usize>().map_err(|_| {
+                        baft::Error::Parameter(format!(
+                            "--view shadow-map={arg}: the light is a number, the index of a shadowed light"
+                        ))
+                    })?
+                };
+                let picture = scene.shadow_map_view(light, &options, &renderer)?;
+                baft::output::save_png_image(&picture, &args.output)
+            }
+            other => Err(baft::Error::Parameter(format!(
+                "unknown view `{other}`; the views are: shadow-map[=LIGHT]"
+            ))),
+        };
+    }
+    let target = scene.render(&options, &renderer)?;
+    baft::output::save_png(&target, &args.output)
+}
