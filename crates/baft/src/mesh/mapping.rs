@@ -356,7 +356,10 @@ mod tests {
                     let want = original.texcoords[a.texcoord.unwrap() as usize];
                     let got = m.texcoords[b.texcoord.unwrap() as usize];
                     let ds = (want.x - got.x).rem_euclid(1.0);
-                    assert!(ds < 1e-5 || ds > 1.0 - 1e-5, "{method:?}: {want} vs {got}");
+                    assert!(
+                        !(1e-5..=1.0 - 1e-5).contains(&ds),
+                        "{method:?}: {want} vs {got}"
+                    );
                     assert!((want.y - got.y).abs() < 1e-5, "{method:?}: {want} vs {got}");
                 }
             }
@@ -378,7 +381,7 @@ mod tests {
                 continue; // a pole: longitude is the face's mean
             }
             let ds = (want.x - got.x).rem_euclid(1.0);
-            assert!(ds < 1e-4 || ds > 1.0 - 1e-4, "{want} vs {got} at {p}");
+            assert!(!(1e-4..=1.0 - 1e-4).contains(&ds), "{want} vs {got} at {p}");
             assert!((want.y - got.y).abs() < 1e-4, "{want} vs {got} at {p}");
         }
     }

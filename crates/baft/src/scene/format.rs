@@ -99,9 +99,16 @@ pub struct Bounds {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LookAt {
-    pub eye: [f64; 3],
-    pub center: [f64; 3],
+    pub eye: Option<[f64; 3]>,
+    pub center: Option<[f64; 3]>,
     pub up: Option<[f64; 3]>,
+    /// `[[frame, x, y, z], ...]` instead of `eye`.
+    pub eye_keys: Option<Vec<Vec<f64>>>,
+    /// `[[frame, x, y, z], ...]` instead of `center`.
+    pub center_keys: Option<Vec<Vec<f64>>>,
+    /// `"linear"` or `"smooth"` for the keys.
+    pub interpolation: Option<String>,
+    pub cycle: Option<bool>,
 }
 
 /// One modelview operation, like a `glTranslated`/`glRotated`/`glScaled`/
@@ -119,6 +126,16 @@ pub struct TransformOp {
     pub speed: Option<f64>,
     /// Units per frame added to `translate`.
     pub velocity: Option<[f64; 3]>,
+    /// Keyframes `[[frame, x, y, z], ...]`.
+    pub translate_keys: Option<Vec<Vec<f64>>>,
+    /// Keyframes `[[frame, degrees], ...]` about `axis`.
+    pub rotate_keys: Option<Vec<Vec<f64>>>,
+    /// Keyframes `[[frame, k], ...]` or `[[frame, x, y, z], ...]`.
+    pub scale_keys: Option<Vec<Vec<f64>>>,
+    /// `"linear"` (default) or `"smooth"` between keys.
+    pub interpolation: Option<String>,
+    /// Repeat the keyed motion before and after its keys.
+    pub cycle: Option<bool>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -159,6 +176,9 @@ pub struct Light {
     pub spot_exponent: Option<f64>,
     pub spot_cutoff: Option<f64>,
     pub shadow: Option<LightShadow>,
+    /// Moves the light's position and spot direction, as the modelview
+    /// current at its `glLightfv` call would.
+    pub transform: Option<Vec<TransformOp>>,
 }
 
 /// `shadow = true`, or a table.

@@ -9,6 +9,7 @@
 //!
 //! The format is documented key by key in `docs/scene-format.md`.
 
+pub mod animation;
 pub mod format;
 mod resolve;
 pub mod source;
@@ -18,6 +19,8 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use glam::{DVec3, Mat3, Mat4, Vec3, Vec4};
+
+pub use animation::{Interpolation, Track};
 
 use crate::error::{Error, Result};
 use crate::light::{Light, LightModel, Lighting, Material};
@@ -77,9 +80,9 @@ pub enum Projection {
     Ortho([f64; 6]),
 }
 
-/// One modelview operation, possibly animated: its value at frame `f` is
-/// its initial value plus `f` times its rate.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// One modelview operation, possibly animated: by a rate (its value at
+/// frame `f` is its initial value plus `f` times the rate) or by keyframes.
+#[derive(Clone, Debug, PartialEq)]
 pub enum Op {
     Translate {
         by: DVec3,
@@ -93,10 +96,19 @@ pub enum Op {
     Scale(DVec3),
     Matrix(Mat4),
     LookAt {
-        eye: DVec3,
-        center: DVec3,
+        eye: Track<DVec3>,
+        center: Track<DVec3>,
         up: DVec3,
     },
+    /// A translation by a keyframed vector.
+    TranslateKeys(Track<DVec3>),
+    /// A rotation by keyframed degrees about a fixed axis.
+    RotateKeys {
+        degrees: Track<f64>,
+        axis: DVec3,
+    },
+    /// A scaling by keyframed factors.
+    ScaleKeys(Track<DVec3>),
 }
 
 impl Op {
@@ -113,9 +125,16 @@ impl Op {
             } => transform::rotation(degrees + speed * frame, axis.into()),
             Op::Scale(s) => transform::scaling(s.into()),
             Op::Matrix(m) => m,
-            Op::LookAt { eye, center, up } => {
-                transform::look_at(eye.into(), center.into(), up.into())?
+            Op::LookAt {
+                ref eye,
+                ref center,
+                up,
+            } => transform::look_at(eye.at(frame).into(), center.at(frame).into(), up.into())?,
+            Op::TranslateKeys(ref t) => transform::translation(t.at(frame).into()),
+            Op::RotateKeys { ref degrees, axis } => {
+                transform::rotation(degrees.at(frame), axis.into())
             }
+            Op::ScaleKeys(ref t) => transform::scaling(t.at(frame).into()),
         })
     }
 }
@@ -148,12 +167,29 @@ pub enum LightSpace {
 }
 
 /// A light with the coordinates its position is in.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct SceneLight {
     pub light: Light,
     pub space: LightSpace,
     /// Its shadow buffer, if it casts shadows that way.
     pub shadow: Option<ShadowSpec>,
+    /// Moves its position and spot direction within its space, possibly
+    /// animated: the modelview current when GL's `glLightfv` is called.
+    pub transform: Vec<Op>,
+}
+
+impl SceneLight {
+    /// The light at frame `frame`, moved by its transform, still in its
+    /// own space.
+    pub fn at(&self, frame: f64) -> Result<Light> {
+        let mut light = self.light;
+        if !self.transform.is_empty() {
+            let m = finite(compose(&self.transform, frame)?, "a light's transform")?;
+            light.position = m * light.position;
+            light.spot_direction = m.transform_vector3(light.spot_direction);
+        }
+        Ok(light)
+    }
 }
 
 /// How a light's shadow buffer is made.
@@ -196,8 +232,9 @@ pub struct PlanarShadow {
     pub receiver: usize,
     /// Indices of the objects that cast it.
     pub casters: Vec<usize>,
-    /// The projection onto the plane from the light, world coordinates.
-    pub matrix: Mat4,
+    /// The plane, world coordinates.
+    pub point: DVec3,
+    pub normal: DVec3,
     /// Drawn in this colour instead of redrawing the receiver with ambient
     /// light only.
     pub color: Option<Vec4>,
@@ -596,18 +633,18 @@ impl Scene {
         Ok(maps)
     }
 
-    /// The lights in eye coordinates of `view` (world-space lights turned
-    /// and moved by it, as `glLightfv` after `gluLookAt`).
-    fn eye_lights(&self, view: Mat4) -> Vec<Light> {
+    /// The lights at frame `frame` in eye coordinates of `view` (world-space
+    /// lights turned and moved by it, as `glLightfv` after `gluLookAt`).
+    fn eye_lights(&self, view: Mat4, frame: f64) -> Result<Vec<Light>> {
         self.lights
             .iter()
             .map(|l| {
-                let mut light = l.light;
+                let mut light = l.at(frame)?;
                 if l.space == LightSpace::World {
                     light.position = view * light.position;
                     light.spot_direction = view.transform_vector3(light.spot_direction);
                 }
-                light
+                Ok(light)
             })
             .collect()
     }
@@ -639,7 +676,7 @@ impl Scene {
         {
             draw_skybox(frame, unit, v);
         }
-        let lights = self.eye_lights(v.view);
+        let lights = self.eye_lights(v.view, v.frame)?;
         let shadowed: Vec<usize> = v.buffers.iter().map(|b| b.light).collect();
         let dark = |keep: &[usize]| -> Vec<Light> {
             // Lights in `keep` lose their diffuse and specular light.
@@ -743,12 +780,14 @@ impl Scene {
         dynamic: &HashMap<String, Arc<Texture>>,
     ) -> Result<()> {
         let (plane, shadow) = (plane_bit(k), shadow_bit(k));
+        let light = self.lights[ps.light].at(v.frame)?;
+        let matrix = crate::shadow::planar_shadow(light.position.as_dvec4(), ps.point, ps.normal)?;
         for &c in &ps.casters {
             if v.hidden.contains(&c) {
                 continue;
             }
             let mut pass = Pass::normal(lights);
-            pass.premultiply = Some(ps.matrix);
+            pass.premultiply = Some(matrix);
             pass.depth_func = Some(CompareFunc::Less);
             pass.offset = Some(ps.offset);
             pass.stencil = Some(StencilState {
@@ -900,13 +939,13 @@ impl Scene {
         frame: f64,
         renderer: &Renderer,
     ) -> Result<ShadowBuffer> {
-        // Light positions are world coordinates (an eye-space light is taken
-        // at the camera's frame 0 view, like any world point).
+        // Shadow buffers are made in world coordinates: an eye-space light
+        // is taken back through this frame's camera.
         let camera = compose(&self.camera.view, frame)?;
         let world_light = match light.space {
-            LightSpace::World => light.light,
+            LightSpace::World => light.at(frame)?,
             LightSpace::Eye => {
-                let mut l = light.light;
+                let mut l = light.at(frame)?;
                 let inv = camera.inverse();
                 l.position = inv * l.position;
                 l.spot_direction = inv.transform_vector3(l.spot_direction);

@@ -15,6 +15,7 @@ use std::sync::Arc;
 
 use glam::{DVec3, Mat4, Vec3, Vec4};
 
+use super::animation::{Animatable, Interpolation, Track};
 use super::format as f;
 use super::source::{KeyPath, Source};
 use super::{
@@ -488,11 +489,54 @@ impl Resolver<'_> {
         let mut view = Vec::new();
         if let Some(l) = &c.look_at {
             let at = at.key("look_at");
-            let eye = self.vec3(&at.key("eye"), l.eye)?;
-            let center = self.vec3(&at.key("center"), l.center)?;
+            let interpolation =
+                self.interpolation(l.interpolation.as_deref(), &at.key("interpolation"))?;
+            let cycle = l.cycle.unwrap_or(false);
+            let point = |name: &str, fixed: Option<[f64; 3]>, keys: &Option<Vec<Vec<f64>>>| {
+                let keys_name = format!("{name}_keys");
+                match (fixed, keys) {
+                    (Some(p), None) => Ok(Track::constant(self.vec3(&at.key(name), p)?)),
+                    (None, Some(rows)) => {
+                        self.vec3_track(rows, &at.key(&keys_name), interpolation, cycle)
+                    }
+                    (Some(_), Some(_)) => Err(self.err(
+                        &at.key(&keys_name),
+                        format!("give `{name}` or `{keys_name}`, not both"),
+                    )),
+                    (None, None) => Err(self.err(
+                        &at,
+                        format!("look_at needs `{name} = [x, y, z]` (or `{keys_name}`)"),
+                    )),
+                }
+            };
+            let eye = point("eye", l.eye, &l.eye_keys)?;
+            let center = point("center", l.center, &l.center_keys)?;
+            if l.eye_keys.is_none() && l.center_keys.is_none() {
+                for (key, given) in [
+                    ("interpolation", l.interpolation.is_some()),
+                    ("cycle", l.cycle.is_some()),
+                ] {
+                    if given {
+                        return Err(self.err(
+                            &at.key(key),
+                            format!("`{key}` applies to eye_keys and center_keys only"),
+                        ));
+                    }
+                }
+            }
             let up = self.vec3(&at.key("up"), l.up.unwrap_or([0.0, 1.0, 0.0]))?;
+            // The view must be possible at every key (between keys it is
+            // checked as each frame is drawn).
+            let frames: Vec<f64> = eye
+                .keys()
+                .iter()
+                .chain(center.keys())
+                .map(|k| k.0)
+                .collect();
             let op = Op::LookAt { eye, center, up };
-            op.matrix(0.0).map_err(|e| self.err(&at, e.to_string()))?;
+            for f in frames {
+                op.matrix(f).map_err(|e| self.err(&at, e.to_string()))?;
+            }
             view.push(op);
         }
         if let Some(ops) = &c.transform {
@@ -531,6 +575,67 @@ impl Resolver<'_> {
         Ok([l, r, bo, t, n, fa])
     }
 
+    fn interpolation(&self, name: Option<&str>, at: &KeyPath) -> Result<Interpolation> {
+        match name {
+            None | Some("linear") => Ok(Interpolation::Linear),
+            Some("smooth") => Ok(Interpolation::Smooth),
+            Some(other) => Err(self.err(
+                at,
+                format!("unknown interpolation `{other}`; expected linear or smooth"),
+            )),
+        }
+    }
+
+    /// Keyframes `[[frame, values...], ...]`; `value` makes a key's value
+    /// from its numbers after the frame, or refuses their count (`shape`
+    /// says what a row should be).
+    fn track<T: Animatable>(
+        &self,
+        rows: &[Vec<f64>],
+        at: &KeyPath,
+        shape: &str,
+        interpolation: Interpolation,
+        cycle: bool,
+        value: impl Fn(&[f64]) -> Option<T>,
+    ) -> Result<Track<T>> {
+        let mut keys = Vec::with_capacity(rows.len());
+        for (i, row) in rows.iter().enumerate() {
+            let at = at.index(i);
+            let Some((&frame, rest)) = row.split_first() else {
+                return Err(self.err(&at, format!("a key is {shape}, not an empty list")));
+            };
+            let frame = self.finite(&at.index(0), frame)?;
+            for (j, x) in rest.iter().enumerate() {
+                self.f32(&at.index(j + 1), *x)?;
+            }
+            let Some(v) = value(rest) else {
+                return Err(self.err(&at, format!("a key is {shape}, not {} numbers", row.len())));
+            };
+            keys.push((frame, v));
+        }
+        Track::new(keys, interpolation, cycle).map_err(|e| self.err(at, e))
+    }
+
+    fn vec3_track(
+        &self,
+        rows: &[Vec<f64>],
+        at: &KeyPath,
+        interpolation: Interpolation,
+        cycle: bool,
+    ) -> Result<Track<DVec3>> {
+        self.track(
+            rows,
+            at,
+            "[frame, x, y, z]",
+            interpolation,
+            cycle,
+            |v| match *v {
+                [x, y, z] => Some(DVec3::new(x, y, z)),
+                _ => None,
+            },
+        )
+    }
+
     fn ops(&self, ops: &[f::TransformOp], at: &KeyPath) -> Result<Vec<Op>> {
         ops.iter()
             .enumerate()
@@ -544,15 +649,20 @@ impl Resolver<'_> {
             op.rotate.is_some(),
             op.scale.is_some(),
             op.matrix.is_some(),
+            op.translate_keys.is_some(),
+            op.rotate_keys.is_some(),
+            op.scale_keys.is_some(),
         ];
         if kinds.iter().filter(|k| **k).count() != 1 {
             return Err(self.err(
                 at,
-                "each transform step is exactly one of translate, rotate, scale or matrix",
+                "each transform step is exactly one of translate, rotate, scale, matrix, \
+                 translate_keys, rotate_keys or scale_keys",
             ));
         }
         let misplaced = |key: &str| self.err(&at.key(key), format!("`{key}` does not apply here"));
-        if op.axis.is_some() && op.rotate.is_none() {
+        let rotates = op.rotate.is_some() || op.rotate_keys.is_some();
+        if op.axis.is_some() && !rotates {
             return Err(misplaced("axis"));
         }
         if op.speed.is_some() && op.rotate.is_none() {
@@ -560,6 +670,64 @@ impl Resolver<'_> {
         }
         if op.velocity.is_some() && op.translate.is_none() {
             return Err(misplaced("velocity"));
+        }
+        let keyed =
+            op.translate_keys.is_some() || op.rotate_keys.is_some() || op.scale_keys.is_some();
+        if !keyed {
+            if op.interpolation.is_some() {
+                return Err(misplaced("interpolation"));
+            }
+            if op.cycle.is_some() {
+                return Err(misplaced("cycle"));
+            }
+        }
+        let axis = |key: &str| -> Result<DVec3> {
+            let Some(axis) = op.axis else {
+                return Err(self.err(&at.key(key), "a rotation needs an `axis = [x, y, z]`"));
+            };
+            let axis = self.vec3(&at.key("axis"), axis)?;
+            if axis == DVec3::ZERO {
+                return Err(self.err(&at.key("axis"), "the rotation axis cannot be [0, 0, 0]"));
+            }
+            Ok(axis)
+        };
+        if keyed {
+            let interpolation =
+                self.interpolation(op.interpolation.as_deref(), &at.key("interpolation"))?;
+            let cycle = op.cycle.unwrap_or(false);
+            if let Some(rows) = &op.translate_keys {
+                let at = at.key("translate_keys");
+                return Ok(Op::TranslateKeys(self.vec3_track(
+                    rows,
+                    &at,
+                    interpolation,
+                    cycle,
+                )?));
+            }
+            if let Some(rows) = &op.rotate_keys {
+                let axis = axis("rotate_keys")?;
+                let at = at.key("rotate_keys");
+                let degrees =
+                    self.track(rows, &at, "[frame, degrees]", interpolation, cycle, |v| {
+                        (v.len() == 1).then(|| v[0])
+                    })?;
+                return Ok(Op::RotateKeys { degrees, axis });
+            }
+            let rows = op.scale_keys.as_ref().expect("one kind is present");
+            let at = at.key("scale_keys");
+            let scale = self.track(
+                rows,
+                &at,
+                "[frame, k] or [frame, x, y, z]",
+                interpolation,
+                cycle,
+                |v| match *v {
+                    [k] => Some(DVec3::splat(k)),
+                    [x, y, z] => Some(DVec3::new(x, y, z)),
+                    _ => None,
+                },
+            )?;
+            return Ok(Op::ScaleKeys(scale));
         }
         if let Some(t) = op.translate {
             let by = self.vec3(&at.key("translate"), t)?;
@@ -571,13 +739,7 @@ impl Resolver<'_> {
         }
         if let Some(r) = op.rotate {
             let degrees = self.finite(&at.key("rotate"), r)?;
-            let Some(axis) = op.axis else {
-                return Err(self.err(&at.key("rotate"), "a rotation needs an `axis = [x, y, z]`"));
-            };
-            let axis = self.vec3(&at.key("axis"), axis)?;
-            if axis == DVec3::ZERO {
-                return Err(self.err(&at.key("axis"), "the rotation axis cannot be [0, 0, 0]"));
-            }
+            let axis = axis("rotate")?;
             let speed = match op.speed {
                 Some(s) => self.finite(&at.key("speed"), s)?,
                 None => 0.0,
@@ -746,10 +908,15 @@ impl Resolver<'_> {
             Some(f::LightShadow::On(true)) => Some(self.shadow_spec(None, &at.key("shadow"))?),
             Some(f::LightShadow::Table(t)) => Some(self.shadow_spec(Some(t), &at.key("shadow"))?),
         };
+        let transform = match &l.transform {
+            Some(ops) => self.ops(ops, &at.key("transform"))?,
+            None => Vec::new(),
+        };
         Ok(SceneLight {
             light,
             space,
             shadow,
+            transform,
         })
     }
 
@@ -874,7 +1041,11 @@ impl Resolver<'_> {
         };
         let point = self.vec3(&at.key("plane").key("point"), p.plane.point)?;
         let normal = self.vec3(&at.key("plane").key("normal"), p.plane.normal)?;
-        let matrix = crate::shadow::planar_shadow(light.light.position.as_dvec4(), point, normal)
+        // Checked at frame 0 here; a moving light is checked as it moves.
+        let position = light
+            .at(0.0)
+            .map_err(|e| self.err(&at.key("light"), e.to_string()))?;
+        crate::shadow::planar_shadow(position.position.as_dvec4(), point, normal)
             .map_err(|e| self.err(&at.key("plane"), e.to_string()))?;
         let color = p
             .color
@@ -886,7 +1057,8 @@ impl Resolver<'_> {
             light: p.light,
             receiver,
             casters,
-            matrix,
+            point,
+            normal,
             color,
             offset: PolygonOffset {
                 factor: self.f32(&at.key("offset").index(0), factor)?,

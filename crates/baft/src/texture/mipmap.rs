@@ -120,6 +120,7 @@ mod tests {
             for i in 0..half.height() {
                 for j in 0..half.width() {
                     let got = half.texel(i, j);
+                    #[allow(clippy::needless_range_loop)]
                     for c in 0..4 {
                         let expect = if w > 1 && h > 1 {
                             let s: u32 = [(2*i, 2*j), (2*i, 2*j+1), (2*i+1, 2*j), (2*i+1, 2*j+1)]
