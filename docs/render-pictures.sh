@@ -10,7 +10,9 @@ mkdir -p "$out"
 render() { "$baft" render "$@"; echo "  $out/$(basename "${@: -1}")"; }
 
 render examples/textbook-cube.toml -o "$out/textbook-cube.png"
-render examples/textbook-cube.toml --frame 40 -o "$out/textbook-cube-frame40.png"
+"$baft" animate examples/spinning-cube.toml --frames 120 --size 320x240 -o "$out/spinning-cube.gif"; echo "  $out/spinning-cube.gif"
+"$baft" animate examples/orbit.toml --frames 60 --size 320x200 -o "$out/orbit.gif"; echo "  $out/orbit.gif"
+# docs/images/viewer.png is a screenshot of the window under Xvfb: docs/viewer.md says how.
 render examples/fake-sphere.toml -o "$out/fake-sphere.png"
 render examples/wrap-modes.toml -o "$out/wrap-modes.png"
 render examples/filtering.toml -o "$out/filtering.png"
