@@ -581,50 +581,6 @@ fn progress_bar(frames: u64) -> ProgressBar {
     bar
 }
 
-/// A temporary file beside `path`, to be renamed over it when complete
-/// (removed if dropped before).
-fn temporary_beside(path: &Path) -> baft::Result<tempfile::NamedTempFile> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    tempfile::Builder::new()
-        .prefix(".baft-")
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .map_err(|e| io_error(path, e))
-}
-
-/// Renames the complete temporary file over `path`, with the permissions
-/// of the file it replaces or the usual rw-r--r--.
-fn persist(tmp: tempfile::NamedTempFile, path: &Path) -> baft::Result<()> {
-    let permissions = match std::fs::metadata(path) {
-        Ok(m) => m.permissions(),
-        Err(_) => default_permissions(),
-    };
-    tmp.as_file()
-        .set_permissions(permissions)
-        .map_err(|e| io_error(path, e))?;
-    tmp.as_file().sync_all().map_err(|e| io_error(path, e))?;
-    tmp.persist(path).map_err(|e| io_error(path, e.error))?;
-    Ok(())
-}
-
-#[cfg(unix)]
-fn default_permissions() -> std::fs::Permissions {
-    use std::os::unix::fs::PermissionsExt;
-    std::fs::Permissions::from_mode(0o644)
-}
-
-#[cfg(not(unix))]
-fn default_permissions() -> std::fs::Permissions {
-    let mut p = std::fs::metadata(".")
-        .map(|m| m.permissions())
-        .expect("the current directory exists");
-    p.set_readonly(false);
-    p
-}
-
 fn io_error(path: &Path, e: std::io::Error) -> baft::Error {
     baft::Error::Io {
         path: path.to_path_buf(),
@@ -656,7 +612,7 @@ fn file_outcome(outcome: Result<(), Halt>, path: &Path, total: usize) -> Result<
 /// palette of at most 256 colours (NeuQuant) and LZW-compressed by the
 /// workers; the calling thread only appends the frames.
 fn write_gif(job: &Job<'_>, path: &Path, fps: f64) -> Result<(), Stop> {
-    let tmp = temporary_beside(path)?;
+    let tmp = baft::output::temporary_beside(path)?;
     let gif_error = |e: gif::EncodingError| encode_error(path, e);
     // Checked to fit when the output was chosen.
     let (width, height) = (job.size.0 as u16, job.size.1 as u16);
@@ -688,7 +644,7 @@ fn write_gif(job: &Job<'_>, path: &Path, fps: f64) -> Result<(), Stop> {
     let file = encoder.into_inner().map_err(gif_error)?;
     file.into_inner()
         .map_err(|e| io_error(path, e.into_error()))?;
-    Ok(persist(tmp, path)?)
+    Ok(baft::output::persist(tmp, path)?)
 }
 
 /// An animated PNG (APNG), lossless 8-bit RGB, looping forever.
@@ -700,7 +656,7 @@ fn write_gif(job: &Job<'_>, path: &Path, fps: f64) -> Result<(), Stop> {
 /// first frame (which is also the still image) and `fdAT` for the others
 /// (APNG 1.0 specification).
 fn write_apng(job: &Job<'_>, path: &Path, fps: f64) -> Result<(), Stop> {
-    let tmp = temporary_beside(path)?;
+    let tmp = baft::output::temporary_beside(path)?;
     let png_error = |e: png::EncodingError| encode_error(path, e);
     let (width, height) = job.size;
     let (num, den) = apng_delay(fps);
@@ -764,7 +720,7 @@ fn write_apng(job: &Job<'_>, path: &Path, fps: f64) -> Result<(), Stop> {
     file_outcome(outcome, path, job.total())?;
     // Writes IEND and flushes.
     writer.finish().map_err(png_error)?;
-    Ok(persist(tmp, path)?)
+    Ok(baft::output::persist(tmp, path)?)
 }
 
 /// The concatenated data of a PNG file's `IDAT` chunks: its zlib stream.

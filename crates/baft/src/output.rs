@@ -29,18 +29,30 @@ pub fn encode_png(target: &Target) -> Result<Vec<u8>> {
 
 /// Writes `bytes` to `path` atomically: all of it, or nothing changes.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let mut tmp = temporary_beside(path)?;
+    tmp.write_all(bytes).map_err(|e| Error::io(path, e))?;
+    persist(tmp, path)
+}
+
+/// A temporary file in `path`'s directory, for output that is written in
+/// pieces: [`persist`] renames it over `path` once complete, and dropping
+/// it before removes it.
+pub fn temporary_beside(path: &Path) -> Result<tempfile::NamedTempFile> {
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
     };
-    let mut tmp = tempfile::Builder::new()
+    tempfile::Builder::new()
         .prefix(".baft-")
         .suffix(".tmp")
         .tempfile_in(dir)
-        .map_err(|e| Error::io(path, e))?;
-    tmp.write_all(bytes).map_err(|e| Error::io(path, e))?;
-    // A temporary file is private (0600); the output gets the permissions
-    // of the file it replaces, or the usual rw-r--r--.
+        .map_err(|e| Error::io(path, e))
+}
+
+/// Renames the complete temporary file `tmp` over `path`, flushed to disk
+/// first. A temporary file is private (0600); the output gets the
+/// permissions of the file it replaces, or the usual rw-r--r--.
+pub fn persist(tmp: tempfile::NamedTempFile, path: &Path) -> Result<()> {
     let permissions = match std::fs::metadata(path) {
         Ok(m) => m.permissions(),
         Err(_) => default_permissions(),
