@@ -8,6 +8,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod animate;
+mod bench;
 mod cubemap;
 mod render;
 mod view;
@@ -38,6 +39,8 @@ enum Command {
     View(view::Args),
     /// Write an animation: a GIF, an APNG or a numbered PNG sequence.
     Animate(animate::Args),
+    /// Time a scene frame after frame: frames/s, Mpixels/s and the time per stage.
+    Bench(bench::Args),
 }
 
 /// Parses `WxH`.
@@ -61,6 +64,7 @@ fn run(cli: Cli) -> baft::Result<()> {
         Command::Cubemap(args) => cubemap::run(args),
         Command::View(args) => view::run(args),
         Command::Animate(args) => animate::run(args),
+        Command::Bench(args) => bench::run(args),
     }
 }
 

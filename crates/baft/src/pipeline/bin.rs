@@ -1,68 +1,88 @@
-//! Binning: triangles sorted into screen tiles, in submission order.
+//! Binning: triangles sorted into bands of rows, in submission order.
 //!
-//! The screen is cut into [`TILE`]x[`TILE`] pixel tiles; each triangle is
-//! appended to the bin of every tile its bounds overlap, unless one edge
-//! function shows the tile lies wholly outside it. The rasterizer then
-//! works one band of tiles (one tile row) per task, each tile's triangles in
-//! the order they were drawn, so every pixel sees its fragments in GL order
+//! The screen is cut into bands of [`BAND`] whole rows; each triangle is
+//! appended to the bin of every band its bounds overlap. Clears go to every
+//! band. The rasterizer then works one band per task, each band's entries in
+//! the order they were issued, so every pixel sees its fragments in GL order
 //! and the image is the same whatever the number of threads.
 
 use super::setup::Triangle;
 
-/// Tile side in pixels. Smaller tiles balance threads better (a tile row is
-/// the unit of work); larger ones bin each triangle fewer times. At 32, a
-/// 1080-row image has 34 bands.
-pub(crate) const TILE: i32 = 32;
+/// Band height in rows. Even, so that 2x2 quads never straddle two bands;
+/// small enough that a band's colour, depth and stencil (16 rows of 1920
+/// pixels: 276 KiB) stay in a core's cache while its triangles are drawn,
+/// and that a frame has many bands to share among threads.
+pub(crate) const BAND: i32 = 16;
 
-/// Per-tile lists of triangle indices.
+/// A bin entry: a triangle (set-up task and index within it) or a clear
+/// (index of the command in the frame).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Entry(u64);
+
+/// What an [`Entry`] stands for.
+pub(crate) enum Item {
+    Triangle(usize, usize),
+    Clear(usize),
+}
+
+const CLEAR: u64 = 1 << 63;
+
+impl Entry {
+    pub fn triangle(job: usize, index: usize) -> Self {
+        debug_assert!(job < 1 << 31 && index < 1 << 32);
+        Entry(((job as u64) << 32) | index as u64)
+    }
+
+    pub fn clear(command: usize) -> Self {
+        Entry(CLEAR | command as u64)
+    }
+
+    #[inline]
+    pub fn get(self) -> Item {
+        if self.0 & CLEAR != 0 {
+            Item::Clear((self.0 & !CLEAR) as usize)
+        } else {
+            Item::Triangle((self.0 >> 32) as usize, (self.0 & 0xffff_ffff) as usize)
+        }
+    }
+}
+
+/// Per-band lists of entries; the lists keep their memory between frames.
+#[derive(Default)]
 pub(crate) struct Bins {
-    pub tiles_x: usize,
-    pub bins: Vec<Vec<u32>>,
+    bands: usize,
+    bins: Vec<Vec<Entry>>,
 }
 
 impl Bins {
-    pub fn new(width: u32, height: u32) -> Self {
-        let tiles_x = (width as usize).div_ceil(TILE as usize);
-        let tiles_y = (height as usize).div_ceil(TILE as usize);
-        Bins {
-            tiles_x,
-            bins: vec![Vec::new(); tiles_x * tiles_y],
+    /// Empties the bins for a target `height` rows high.
+    pub fn reset(&mut self, height: u32) {
+        self.bands = (height as usize).div_ceil(BAND as usize);
+        if self.bins.len() < self.bands {
+            self.bins.resize_with(self.bands, Vec::new);
+        }
+        for bin in &mut self.bins[..self.bands] {
+            bin.clear();
         }
     }
 
-    /// Adds triangle number `index` to the tiles it may cover.
-    pub fn add(&mut self, index: u32, tri: &Triangle) {
-        let [x0, y0, x1, y1] = tri.bounds;
-        for ty in (y0 / TILE) as usize..=((y1 - 1) / TILE) as usize {
-            for tx in (x0 / TILE) as usize..=((x1 - 1) / TILE) as usize {
-                let rect = tile_rect(tx, ty);
-                if !outside_an_edge(tri, rect) {
-                    self.bins[ty * self.tiles_x + tx].push(index);
-                }
-            }
+    /// Adds `entry` for the triangle `tri` to the bands its bounds overlap.
+    pub fn add(&mut self, entry: Entry, tri: &Triangle) {
+        let [_, y0, _, y1] = tri.bounds;
+        for b in (y0 / BAND) as usize..=((y1 - 1) / BAND) as usize {
+            self.bins[b].push(entry);
         }
     }
 
-    /// The bin of tile (`tx`, `ty`).
-    pub fn bin(&self, tx: usize, ty: usize) -> &[u32] {
-        &self.bins[ty * self.tiles_x + tx]
+    /// Adds `entry` to every band.
+    pub fn add_everywhere(&mut self, entry: Entry) {
+        for bin in &mut self.bins[..self.bands] {
+            bin.push(entry);
+        }
     }
-}
 
-/// The pixel rectangle `x0, y0, x1, y1` of tile (`tx`, `ty`) (it may reach
-/// past the image's edge; triangle bounds never do).
-pub(crate) fn tile_rect(tx: usize, ty: usize) -> [i32; 4] {
-    let (x, y) = (tx as i32 * TILE, ty as i32 * TILE);
-    [x, y, x + TILE, y + TILE]
-}
-
-/// Whether every pixel centre of `rect` is outside one of `tri`'s edges:
-/// the edge function is linear, so its largest value over the rectangle is
-/// at the corner its gradient points to.
-fn outside_an_edge(tri: &Triangle, [x0, y0, x1, y1]: [i32; 4]) -> bool {
-    tri.edges.iter().any(|e| {
-        let x = if e.step_x > 0 { x1 - 1 } else { x0 };
-        let y = if e.step_y > 0 { y1 - 1 } else { y0 };
-        e.at(x, y) < 0
-    })
+    /// The entries of band `b`, in order.
+    pub fn band(&self, b: usize) -> &[Entry] {
+        &self.bins[b]
+    }
 }

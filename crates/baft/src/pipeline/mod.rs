@@ -2,17 +2,24 @@
 //!
 //! ```text
 //! Vertex ─► vertex ─► clip ─► setup ─► bin ─► raster ─► fragment ─► target
-//!           (modelview,  (six    (÷w, viewport,  (tiles)  (2x2 quads,   (tex env,
+//!           (modelview,  (six    (÷w, viewport,  (bands)  (2x2 quads,   (tex env,
 //!            lighting,    planes, facing, edge            perspective-  alpha, depth,
 //!            projection)  attrs)  and plane eqs)          correct)      blend, write)
 //! ```
 //!
-//! A [`Frame`] collects draws: [`Frame::draw`] runs the geometry stages at
-//! once (vertex → clip → setup → bin) and keeps only the set-up triangles in
-//! per-tile bins. [`Renderer::render`] then rasterizes the bins into a
-//! [`Target`], one tile row per task on a rayon pool; each pixel receives its
-//! fragments in drawing order, so the image does not depend on the number
-//! of threads.
+//! A [`Frame`] records commands as a GL program issues them: clears
+//! ([`Frame::clear`]) and draws ([`Frame::draw`], a `glBegin`…`glEnd`
+//! block with its state). [`Renderer::render`] then runs every stage on a
+//! rayon pool: the vertex stage over chunks of vertices, assembly, clipping
+//! and setup over chunks of triangles, binning of the set-up triangles into
+//! bands of rows in drawing order, and rasterization one band per task.
+//! Each pixel receives its fragments in drawing order, so the image does
+//! not depend on the number of threads.
+//!
+//! A renderer keeps its working memory (processed vertices, triangles,
+//! bins) from one frame to the next, and a frame its recorded draws, so
+//! that rendering frame after frame allocates nothing once they have grown
+//! to the scene's size.
 
 pub mod state;
 
@@ -32,31 +39,75 @@ pub use state::{
 pub use target::{MAX_TARGET_PIXELS, MAX_TARGET_SIZE, Target, check_size};
 pub use vertex::Vertex;
 
+use std::ops::Range;
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
+
+use glam::Vec4;
 use rayon::prelude::*;
 
 use crate::error::{Error, Result};
-use bin::{Bins, TILE, tile_rect};
+use bin::{BAND, Bins, Entry};
 use fragment::Shader;
 use raster::Band;
 use setup::{Plane, Setup, Triangle};
-use vertex::{ClipVertex, VertexStage};
+use vertex::{ClipVertex, Layout, VertexStage};
 
-/// Draws collected for one target, set up and binned, ready to rasterize.
+/// What a `glClear` clears, and to what.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Clear {
+    /// RGBA in [0, 1] (`glClearColor`).
+    pub color: Option<Vec4>,
+    /// Clamped to [0, 1] (`glClearDepth`).
+    pub depth: Option<f32>,
+    /// `glClearStencil`.
+    pub stencil: Option<u8>,
+}
+
+impl Clear {
+    /// Colour and depth, as `glClear(COLOR | DEPTH)` with these values.
+    pub fn color_and_depth(color: Vec4, depth: f32) -> Self {
+        Clear {
+            color: Some(color),
+            depth: Some(depth),
+            stencil: None,
+        }
+    }
+}
+
+/// One recorded draw: its state and its vertices in the frame's list.
+#[derive(Clone)]
+struct Draw {
+    state: DrawState,
+    primitive: Primitive,
+    vertices: Range<usize>,
+}
+
+/// A recorded command, in the order it was issued.
+#[derive(Clone, Copy, Debug)]
+enum Command {
+    /// Draw number `n`.
+    Draw(usize),
+    Clear(Clear),
+}
+
+/// Commands recorded for one target, to be rendered by a [`Renderer`].
 pub struct Frame {
     width: u32,
     height: u32,
-    draws: Vec<DrawState>,
-    triangles: Vec<Triangle>,
-    planes: Vec<Plane>,
-    bins: Bins,
+    commands: Vec<Command>,
+    /// The draws; only the first `used` are live, the rest are kept so that
+    /// recording the next frame reuses their memory.
+    draws: Vec<Draw>,
+    used: usize,
+    vertices: Vec<Vertex>,
 }
 
 /// Counts of what a frame holds.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct FrameStats {
     pub draws: usize,
-    /// Triangles after clipping and culling.
-    pub triangles: usize,
+    pub vertices: usize,
 }
 
 impl Frame {
@@ -66,10 +117,10 @@ impl Frame {
         Ok(Frame {
             width,
             height,
+            commands: Vec::new(),
             draws: Vec::new(),
-            triangles: Vec::new(),
-            planes: Vec::new(),
-            bins: Bins::new(width, height),
+            used: 0,
+            vertices: Vec::new(),
         })
     }
 
@@ -78,57 +129,143 @@ impl Frame {
         Frame::new(target.width(), target.height()).expect("a target has a valid size")
     }
 
+    /// Forgets every command, keeping the memory for the next frame; the
+    /// frame is then for a `width`x`height` target.
+    pub fn reset(&mut self, width: u32, height: u32) -> Result<()> {
+        check_size(width, height)?;
+        (self.width, self.height) = (width, height);
+        self.commands.clear();
+        self.vertices.clear();
+        self.used = 0;
+        Ok(())
+    }
+
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
     pub fn stats(&self) -> FrameStats {
         FrameStats {
-            draws: self.draws.len(),
-            triangles: self.triangles.len(),
+            draws: self.used,
+            vertices: self.vertices.len(),
         }
+    }
+
+    /// Clears the target's buffers, like `glClear`, at this point of the
+    /// command stream (the scissor box and the masks do not apply).
+    pub fn clear(&mut self, clear: Clear) {
+        self.commands.push(Command::Clear(clear));
     }
 
     /// Draws `vertices` as `primitive` with `state`, like a
     /// `glBegin(primitive)` … `glEnd()` block. Vertices with non-finite
     /// coordinates drop the triangles that use them.
     pub fn draw(&mut self, state: &DrawState, primitive: Primitive, vertices: &[Vertex]) {
-        if vertices.len() < 3 {
+        if vertex::triangle_count(primitive, vertices.len()) == 0 {
             return;
         }
-        let stage = VertexStage::new(state);
-        let layout = stage.layout;
-        let processed: Vec<ClipVertex> = vertices.iter().map(|v| stage.run(v)).collect();
-        let setup = Setup::new(state, layout, self.width, self.height);
-        let draw = self.draws.len() as u32;
-        let flat = state.shade_model == ShadeModel::Flat;
-        let (triangles, planes, bins) = (&mut self.triangles, &mut self.planes, &mut self.bins);
-        vertex::assemble(primitive, processed.len(), |[a, b, c], provoking| {
-            let mut tri = [processed[a], processed[b], processed[c]];
-            if tri.iter().any(|v| !v.clip.is_finite()) {
-                return;
-            }
-            if flat {
-                // Flat shading: the provoking vertex's colours everywhere
-                // (clipping then interpolates equal values, keeping them).
-                let colors = processed[provoking].var;
-                for v in &mut tri {
-                    layout.copy_colors(&colors, &mut v.var);
-                }
-            }
-            let clipped = clip::clip_triangle([&tri[0], &tri[1], &tri[2]], layout.total);
-            setup.clipped(draw, tri, clipped, planes, |t| {
-                let index = triangles.len() as u32;
-                bins.add(index, &t);
-                triangles.push(t);
+        let start = self.vertices.len();
+        self.vertices.extend_from_slice(vertices);
+        let range = start..self.vertices.len();
+        if let Some(slot) = self.draws.get_mut(self.used) {
+            // `clone_from` reuses the slot's allocations (texture units,
+            // lights) where it can.
+            slot.state.clone_from(state);
+            slot.primitive = primitive;
+            slot.vertices = range;
+        } else {
+            self.draws.push(Draw {
+                state: state.clone(),
+                primitive,
+                vertices: range,
             });
-        });
-        self.draws.push(state.clone());
+        }
+        self.commands.push(Command::Draw(self.used));
+        self.used += 1;
+    }
+
+    fn live_draws(&self) -> &[Draw] {
+        &self.draws[..self.used]
+    }
+}
+
+/// Wall-clock time spent in each stage, summed over the frames rendered
+/// since the last [`Renderer::take_times`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StageTimes {
+    /// Modelview, lighting, texgen and projection of every vertex.
+    pub vertex: Duration,
+    /// Assembly into triangles, clipping, perspective division, viewport
+    /// and triangle setup.
+    pub setup: Duration,
+    /// Sorting the triangles into bands.
+    pub binning: Duration,
+    /// Clears, rasterization and every per-fragment operation.
+    pub raster: Duration,
+    /// Frames rendered.
+    pub frames: u64,
+    /// Triangles set up (after clipping and culling).
+    pub triangles: u64,
+}
+
+impl StageTimes {
+    /// The sum of the stages.
+    pub fn total(&self) -> Duration {
+        self.vertex + self.setup + self.binning + self.raster
+    }
+}
+
+impl std::ops::AddAssign for StageTimes {
+    fn add_assign(&mut self, o: Self) {
+        self.vertex += o.vertex;
+        self.setup += o.setup;
+        self.binning += o.binning;
+        self.raster += o.raster;
+        self.frames += o.frames;
+        self.triangles += o.triangles;
     }
 }
 
 /// The most worker threads a [`Renderer`] starts.
 pub const MAX_THREADS: usize = 1024;
 
-/// Rasterizes frames on a pool of threads.
+/// Vertices per vertex-stage task.
+const VERTEX_CHUNK: usize = 512;
+/// Triangles per setup task.
+const SETUP_CHUNK: usize = 256;
+
+/// A setup task: triangles `triangles` of draw `draw`.
+#[derive(Clone, Debug)]
+struct SetupJob {
+    draw: usize,
+    triangles: Range<usize>,
+}
+
+/// What a setup task produced.
+#[derive(Default)]
+struct SetupOut {
+    triangles: Vec<Triangle>,
+    planes: Vec<Plane>,
+}
+
+/// Memory a renderer keeps between frames.
+#[derive(Default)]
+struct Scratch {
+    processed: Vec<ClipVertex>,
+    jobs: Vec<SetupJob>,
+    outs: Vec<SetupOut>,
+    bins: Bins,
+}
+
+/// Renders frames on a pool of threads.
 pub struct Renderer {
     pool: rayon::ThreadPool,
+    scratch: Mutex<Scratch>,
+    times: Mutex<StageTimes>,
 }
 
 impl Renderer {
@@ -144,14 +281,24 @@ impl Renderer {
             .num_threads(threads)
             .build()
             .map_err(|e| Error::Parameter(format!("cannot start {threads} threads: {e}")))?;
-        Ok(Renderer { pool })
+        Ok(Renderer {
+            pool,
+            scratch: Mutex::new(Scratch::default()),
+            times: Mutex::new(StageTimes::default()),
+        })
     }
 
     pub fn threads(&self) -> usize {
         self.pool.current_num_threads()
     }
 
-    /// Rasterizes everything drawn into `frame` onto `target`.
+    /// The time spent per stage since the last call (or since the renderer
+    /// was made), and starts counting afresh.
+    pub fn take_times(&self) -> StageTimes {
+        std::mem::take(&mut *self.times.lock().unwrap_or_else(|e| e.into_inner()))
+    }
+
+    /// Renders everything recorded in `frame` onto `target`.
     pub fn render(&self, frame: &Frame, target: &mut Target) -> Result<()> {
         if (frame.width, frame.height) != (target.width(), target.height()) {
             return Err(Error::Parameter(format!(
@@ -162,39 +309,180 @@ impl Renderer {
                 target.height()
             )));
         }
-        let shaders: Vec<Shader<'_>> = frame
-            .draws
-            .iter()
-            .map(|d| Shader::new(d, &vertex::Layout::new(d)))
-            .collect();
-        let width = frame.width as usize;
-        let band_len = width * TILE as usize;
-        let bins = &frame.bins;
-        let (color, depth, stencil) = (&mut target.color, &mut target.depth, &mut target.stencil);
+        // The scratch memory is this renderer's; a render on another thread
+        // waits (a poisoned lock only means an earlier render panicked).
+        let mut scratch = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
+        let scratch = &mut *scratch;
+        let mut times = StageTimes {
+            frames: 1,
+            ..StageTimes::default()
+        };
         self.pool.install(|| {
-            color
-                .par_chunks_mut(band_len)
-                .zip(depth.par_chunks_mut(band_len))
-                .zip(stencil.par_chunks_mut(band_len))
-                .enumerate()
-                .for_each(|(ty, ((color, depth), stencil))| {
-                    let mut band = Band {
-                        color,
-                        depth,
-                        stencil,
-                        width,
-                        y0: ty as i32 * TILE,
-                    };
-                    for tx in 0..bins.tiles_x {
-                        let rect = tile_rect(tx, ty);
-                        for &t in bins.bin(tx, ty) {
-                            let tri = &frame.triangles[t as usize];
-                            let shader = &shaders[tri.draw as usize];
-                            raster::triangle(tri, shader, &frame.planes, &mut band, rect);
+            let start = Instant::now();
+            process_vertices(frame, &mut scratch.processed);
+            let vertex_done = Instant::now();
+            times.vertex = vertex_done - start;
+
+            set_up(
+                frame,
+                &scratch.processed,
+                &mut scratch.jobs,
+                &mut scratch.outs,
+            );
+            let setup_done = Instant::now();
+            times.setup = setup_done - vertex_done;
+
+            let outs = &scratch.outs[..scratch.jobs.len()];
+            scratch.bins.reset(frame.height);
+            let mut job = 0;
+            for (i, command) in frame.commands.iter().enumerate() {
+                match *command {
+                    Command::Clear(_) => scratch.bins.add_everywhere(Entry::clear(i)),
+                    Command::Draw(d) => {
+                        while job < scratch.jobs.len() && scratch.jobs[job].draw == d {
+                            for (t, tri) in outs[job].triangles.iter().enumerate() {
+                                scratch.bins.add(Entry::triangle(job, t), tri);
+                            }
+                            job += 1;
                         }
                     }
-                });
+                }
+            }
+            times.triangles = outs.iter().map(|o| o.triangles.len() as u64).sum();
+            let binning_done = Instant::now();
+            times.binning = binning_done - setup_done;
+
+            rasterize(frame, outs, &scratch.bins, target);
+            times.raster = binning_done.elapsed();
         });
+        *self.times.lock().unwrap_or_else(|e| e.into_inner()) += times;
         Ok(())
     }
+}
+
+/// The vertex stage over every draw's vertices, in parallel chunks.
+fn process_vertices(frame: &Frame, processed: &mut Vec<ClipVertex>) {
+    let draws = frame.live_draws();
+    processed.resize(frame.vertices.len(), ClipVertex::ZERO);
+    processed
+        .par_chunks_mut(VERTEX_CHUNK)
+        .enumerate()
+        .for_each(|(c, out)| {
+            let first = c * VERTEX_CHUNK;
+            let chunk = first..first + out.len();
+            // The draws this chunk of vertices belongs to, in order.
+            let d0 = draws.partition_point(|d| d.vertices.end <= chunk.start);
+            for draw in draws[d0..]
+                .iter()
+                .take_while(|d| d.vertices.start < chunk.end)
+            {
+                let stage = VertexStage::new(&draw.state);
+                let lo = draw.vertices.start.max(chunk.start);
+                let hi = draw.vertices.end.min(chunk.end);
+                for (o, v) in out[lo - first..hi - first]
+                    .iter_mut()
+                    .zip(&frame.vertices[lo..hi])
+                {
+                    *o = stage.run(v);
+                }
+            }
+        });
+}
+
+/// Assembly, clipping and setup of every draw's triangles, in parallel
+/// chunks; `jobs[k]`'s triangles go to `outs[k]`, jobs in drawing order.
+fn set_up(
+    frame: &Frame,
+    processed: &[ClipVertex],
+    jobs: &mut Vec<SetupJob>,
+    outs: &mut Vec<SetupOut>,
+) {
+    jobs.clear();
+    for (d, draw) in frame.live_draws().iter().enumerate() {
+        let n = vertex::triangle_count(draw.primitive, draw.vertices.len());
+        for start in (0..n).step_by(SETUP_CHUNK) {
+            jobs.push(SetupJob {
+                draw: d,
+                triangles: start..(start + SETUP_CHUNK).min(n),
+            });
+        }
+    }
+    if outs.len() < jobs.len() {
+        outs.resize_with(jobs.len(), SetupOut::default);
+    }
+    let draws = frame.live_draws();
+    outs[..jobs.len()]
+        .par_iter_mut()
+        .zip(jobs.par_iter())
+        .for_each(|(out, job)| {
+            out.triangles.clear();
+            out.planes.clear();
+            let draw = &draws[job.draw];
+            let state = &draw.state;
+            let layout = Layout::new(state);
+            let setup = Setup::new(state, layout, frame.width, frame.height);
+            let flat = state.shade_model == ShadeModel::Flat;
+            let vertices = &processed[draw.vertices.clone()];
+            for k in job.triangles.clone() {
+                let ([a, b, c], provoking) = vertex::triangle_at(draw.primitive, k);
+                let mut tri = [vertices[a], vertices[b], vertices[c]];
+                if tri.iter().any(|v| !v.clip.is_finite()) {
+                    continue;
+                }
+                if flat {
+                    // Flat shading: the provoking vertex's colours everywhere
+                    // (clipping then interpolates equal values, keeping them).
+                    let colors = vertices[provoking].var;
+                    for v in &mut tri {
+                        layout.copy_colors(&colors, &mut v.var);
+                    }
+                }
+                let clipped = clip::clip_triangle([&tri[0], &tri[1], &tri[2]], layout.total);
+                let SetupOut { triangles, planes } = &mut *out;
+                setup.clipped(job.draw as u32, tri, clipped, planes, |t| triangles.push(t));
+            }
+        });
+}
+
+/// Rasterizes the bins, one band of rows per task.
+fn rasterize(frame: &Frame, outs: &[SetupOut], bins: &Bins, target: &mut Target) {
+    let shaders: Vec<Shader<'_>> = frame
+        .live_draws()
+        .iter()
+        .map(|d| Shader::new(&d.state, &Layout::new(&d.state)))
+        .collect();
+    let width = frame.width as usize;
+    let band_len = width * BAND as usize;
+    let (color, depth, stencil) = (&mut target.color, &mut target.depth, &mut target.stencil);
+    color
+        .par_chunks_mut(band_len)
+        .zip(depth.par_chunks_mut(band_len))
+        .zip(stencil.par_chunks_mut(band_len))
+        .enumerate()
+        .for_each(|(b, ((color, depth), stencil))| {
+            let mut band = Band {
+                color,
+                depth,
+                stencil,
+                width,
+                y0: b as i32 * BAND,
+            };
+            let rows = band.depth.len() / width;
+            let rect = [0, band.y0, width as i32, band.y0 + rows as i32];
+            for entry in bins.band(b) {
+                match entry.get() {
+                    bin::Item::Clear(i) => {
+                        if let Command::Clear(c) = frame.commands[i] {
+                            band.clear(&c);
+                        }
+                    }
+                    bin::Item::Triangle(job, t) => {
+                        let out = &outs[job];
+                        let tri = &out.triangles[t];
+                        let shader = &shaders[tri.draw as usize];
+                        raster::triangle(tri, shader, &out.planes, &mut band, rect);
+                    }
+                }
+            }
+        });
 }

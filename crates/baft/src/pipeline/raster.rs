@@ -35,6 +35,21 @@ pub(crate) struct Band<'a> {
     pub y0: i32,
 }
 
+impl Band<'_> {
+    /// `glClear` of this band's rows.
+    pub fn clear(&mut self, clear: &super::Clear) {
+        if let Some(c) = clear.color {
+            self.color.fill(to_unorm8(c));
+        }
+        if let Some(d) = clear.depth {
+            self.depth.fill(d.clamp(0.0, 1.0));
+        }
+        if let Some(s) = clear.stencil {
+            self.stencil.fill(s);
+        }
+    }
+}
+
 /// Rasterizes `tri` inside `rect` (`x0, y0, x1, y1`, within `band`).
 pub(crate) fn triangle(
     tri: &Triangle,

@@ -118,7 +118,17 @@ impl Target {
     /// The colour buffer as RGB bytes, top row first (what a PNG holds; GL's
     /// `glReadPixels` would give the rows bottom first).
     pub fn to_rgb8(&self) -> Vec<u8> {
-        self.color.iter().flat_map(|p| [p[0], p[1], p[2]]).collect()
+        let mut out = Vec::new();
+        self.write_rgb8(&mut out);
+        out
+    }
+
+    /// The colour buffer as 8-bit RGB into `out` (replacing its contents,
+    /// reusing its memory), top row first.
+    pub fn write_rgb8(&self, out: &mut Vec<u8>) {
+        out.clear();
+        out.reserve(self.color.len() * 3);
+        out.extend(self.color.iter().flat_map(|p| [p[0], p[1], p[2]]));
     }
 }
 

@@ -158,6 +158,13 @@ pub(crate) struct ClipVertex {
     pub var: [f32; MAX_VARYINGS],
 }
 
+impl ClipVertex {
+    pub const ZERO: ClipVertex = ClipVertex {
+        clip: Vec4::ZERO,
+        var: [0.0; MAX_VARYINGS],
+    };
+}
+
 /// The vertex stage prepared for one draw: matrices multiplied once.
 pub(crate) struct VertexStage<'s> {
     state: &'s DrawState,
@@ -291,51 +298,57 @@ fn put_shade(
 /// Quads and polygons are drawn as the lecture draws them: a quad
 /// `v0 v1 v2 v3` as `(v0, v1, v2)` and `(v0, v2, v3)`, a polygon as a fan
 /// from its first vertex. Incomplete trailing primitives are ignored.
+#[cfg(test)]
 pub(crate) fn assemble(primitive: Primitive, n: usize, mut emit: impl FnMut([usize; 3], usize)) {
+    for k in 0..triangle_count(primitive, n) {
+        let (tri, provoking) = triangle_at(primitive, k);
+        emit(tri, provoking);
+    }
+}
+
+/// How many triangles a block of `n` vertices of `primitive` makes.
+pub(crate) fn triangle_count(primitive: Primitive, n: usize) -> usize {
+    match primitive {
+        Primitive::Triangles => n / 3,
+        Primitive::TriangleStrip | Primitive::TriangleFan | Primitive::Polygon => {
+            n.saturating_sub(2)
+        }
+        Primitive::Quads => n / 4 * 2,
+        Primitive::QuadStrip => n.saturating_sub(2) / 2 * 2,
+    }
+}
+
+/// Triangle `k` of a block of `primitive` (see [`assemble`]): its vertex
+/// indices in drawing order and its provoking vertex.
+#[inline]
+pub(crate) fn triangle_at(primitive: Primitive, k: usize) -> ([usize; 3], usize) {
     match primitive {
         Primitive::Triangles => {
-            for i in (0..n / 3 * 3).step_by(3) {
-                emit([i, i + 1, i + 2], i + 2);
-            }
+            let i = 3 * k;
+            ([i, i + 1, i + 2], i + 2)
         }
-        Primitive::TriangleStrip => {
-            for i in 0..n.saturating_sub(2) {
-                // Every other triangle is reversed to keep the winding.
-                let tri = if i % 2 == 0 {
-                    [i, i + 1, i + 2]
-                } else {
-                    [i + 1, i, i + 2]
-                };
-                emit(tri, i + 2);
-            }
-        }
-        Primitive::TriangleFan => {
-            for i in 1..n.saturating_sub(1) {
-                emit([0, i, i + 1], i + 1);
-            }
-        }
+        // Every other triangle of a strip is reversed to keep the winding.
+        Primitive::TriangleStrip if k % 2 == 0 => ([k, k + 1, k + 2], k + 2),
+        Primitive::TriangleStrip => ([k + 1, k, k + 2], k + 2),
+        Primitive::TriangleFan => ([0, k + 1, k + 2], k + 2),
         Primitive::Quads => {
-            for i in (0..n / 4 * 4).step_by(4) {
-                emit([i, i + 1, i + 2], i + 3);
-                emit([i, i + 2, i + 3], i + 3);
+            let i = k / 2 * 4;
+            if k % 2 == 0 {
+                ([i, i + 1, i + 2], i + 3)
+            } else {
+                ([i, i + 2, i + 3], i + 3)
             }
         }
         Primitive::QuadStrip => {
-            let mut i = 0;
-            while i + 3 < n {
-                // Quad 2i, 2i+1, 2i+3, 2i+2 in polygon order.
-                emit([i, i + 1, i + 3], i + 3);
-                emit([i, i + 3, i + 2], i + 3);
-                i += 2;
+            // Quad 2i, 2i+1, 2i+3, 2i+2 in polygon order.
+            let i = k / 2 * 2;
+            if k % 2 == 0 {
+                ([i, i + 1, i + 3], i + 3)
+            } else {
+                ([i, i + 3, i + 2], i + 3)
             }
         }
-        Primitive::Polygon => {
-            if n >= 3 {
-                for i in 1..n - 1 {
-                    emit([0, i, i + 1], 0);
-                }
-            }
-        }
+        Primitive::Polygon => ([0, k + 1, k + 2], 0),
     }
 }
 

@@ -25,7 +25,7 @@ pub use animation::{Interpolation, Track};
 use crate::error::{Error, Result};
 use crate::light::{Light, LightModel, Lighting, Material};
 use crate::pipeline::{
-    Blend, BlendFactor, CompareFunc, DrawState, Frame, PolygonOffset, Primitive, Renderer,
+    Blend, BlendFactor, Clear, CompareFunc, DrawState, Frame, PolygonOffset, Primitive, Renderer,
     ShadowTest, StencilOp, StencilState, Target, TexEnv, TexEnvMode, TexGen, TexGenMode,
     TextureUnit, Vertex, Viewport,
 };
@@ -458,15 +458,28 @@ impl Scene {
     }
 
     /// Draws the scene at `options` into a new frame, first rendering the
-    /// cube maps it renders from itself; returns the frame and the target to
-    /// render it into, cleared to the background.
+    /// cube maps and shadow buffers it renders from itself; returns the
+    /// frame and a target of its size to render it into.
     pub fn frame(&self, options: &RenderOptions, renderer: &Renderer) -> Result<(Frame, Target)> {
         let (width, height) = options.size.unwrap_or(self.size);
-        let dynamic = self.dynamic_maps(options.frame, renderer)?;
-        let mut target = Target::new(width, height)?;
-        target.clear_color(self.background);
-        target.clear_depth(1.0);
         let mut frame = Frame::new(width, height)?;
+        self.record(options, renderer, &mut frame)?;
+        Ok((frame, Target::new(width, height)?))
+    }
+
+    /// Records the scene at `options` into `frame` (emptied first): the
+    /// clear to the background, then every draw. The cube maps and shadow
+    /// buffers it needs are rendered with `renderer` on the way.
+    pub fn record(
+        &self,
+        options: &RenderOptions,
+        renderer: &Renderer,
+        frame: &mut Frame,
+    ) -> Result<()> {
+        let (width, height) = options.size.unwrap_or(self.size);
+        frame.reset(width, height)?;
+        let dynamic = self.dynamic_maps(options.frame, renderer)?;
+        frame.clear(Clear::color_and_depth(self.background, 1.0));
         let buffers = self.shadow_buffers(options.frame, renderer)?;
         let view = View {
             projection: self.projection(width, height, options.zoom)?,
@@ -484,8 +497,24 @@ impl Scene {
             spin: options.spin,
             textures: options.textures,
         };
-        self.draw_view(&mut frame, &view, &dynamic)?;
-        Ok((frame, target))
+        self.draw_view(frame, &view, &dynamic)
+    }
+
+    /// Renders the scene at `options` into `target`, recording into
+    /// `frame`: frame after frame, the two keep their memory (a target of
+    /// another size is replaced).
+    pub fn render_into(
+        &self,
+        options: &RenderOptions,
+        renderer: &Renderer,
+        frame: &mut Frame,
+        target: &mut Target,
+    ) -> Result<()> {
+        self.record(options, renderer, frame)?;
+        if (target.width(), target.height()) != (frame.width(), frame.height()) {
+            *target = Target::new(frame.width(), frame.height())?;
+        }
+        renderer.render(frame, target)
     }
 
     /// Gives every 2-D texture of the scene's objects that has one level a
@@ -579,9 +608,8 @@ impl Scene {
                 up.as_dvec3().into(),
             )?;
             let mut target = Target::new(size, size)?;
-            target.clear_color(self.background);
-            target.clear_depth(1.0);
             let mut f = Frame::new(size, size)?;
+            f.clear(Clear::color_and_depth(self.background, 1.0));
             let v = View {
                 projection,
                 view,
