@@ -328,12 +328,12 @@ pub(crate) fn triangle_at(primitive: Primitive, k: usize) -> ([usize; 3], usize)
             ([i, i + 1, i + 2], i + 2)
         }
         // Every other triangle of a strip is reversed to keep the winding.
-        Primitive::TriangleStrip if k % 2 == 0 => ([k, k + 1, k + 2], k + 2),
+        Primitive::TriangleStrip if k.is_multiple_of(2) => ([k, k + 1, k + 2], k + 2),
         Primitive::TriangleStrip => ([k + 1, k, k + 2], k + 2),
         Primitive::TriangleFan => ([0, k + 1, k + 2], k + 2),
         Primitive::Quads => {
             let i = k / 2 * 4;
-            if k % 2 == 0 {
+            if k.is_multiple_of(2) {
                 ([i, i + 1, i + 2], i + 3)
             } else {
                 ([i, i + 2, i + 3], i + 3)
@@ -342,7 +342,7 @@ pub(crate) fn triangle_at(primitive: Primitive, k: usize) -> ([usize; 3], usize)
         Primitive::QuadStrip => {
             // Quad 2i, 2i+1, 2i+3, 2i+2 in polygon order.
             let i = k / 2 * 2;
-            if k % 2 == 0 {
+            if k.is_multiple_of(2) {
                 ([i, i + 1, i + 3], i + 3)
             } else {
                 ([i, i + 3, i + 2], i + 3)
