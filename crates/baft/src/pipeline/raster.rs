@@ -50,7 +50,9 @@ impl Band<'_> {
     }
 }
 
-/// Rasterizes `tri` inside `rect` (`x0, y0, x1, y1`, within `band`).
+/// Rasterizes `tri` inside `rect` (`x0, y0, x1, y1`, within `band`): two
+/// rows at a time (a row of 2x2 quads), each row's covered pixels found
+/// exactly as a span from the edge functions (see [`span`]).
 pub(crate) fn triangle(
     tri: &Triangle,
     shader: &Shader<'_>,
@@ -67,21 +69,25 @@ pub(crate) fn triangle(
     }
     let start = tri.planes as usize;
     let planes = &planes[start..start + shader.varyings];
-    let [e0, e1, e2] = &tri.edges;
     let mut qy = y0 & !1;
     while qy < y1 {
-        let mut qx = x0 & !1;
-        // Edge values at the quad's top-left pixel, stepped along the row.
-        let mut row = [e0.at(qx, qy), e1.at(qx, qy), e2.at(qx, qy)];
-        while qx < x1 {
+        let row = |y: i32| {
+            if y >= y0 && y < y1 {
+                span(tri, y, x0, x1)
+            } else {
+                (x1, x1)
+            }
+        };
+        let spans = [row(qy), row(qy + 1)];
+        let lo = spans[0].0.min(spans[1].0);
+        let hi = spans[0].1.max(spans[1].1);
+        let mut qx = lo & !1;
+        while qx < hi {
             let mut mask = 0u8;
             for (k, &(dx, dy)) in QUAD.iter().enumerate() {
-                let (x, y) = (qx + dx, qy + dy);
-                let inside = x >= x0 && x < x1 && y >= y0 && y < y1;
-                let e = |i: usize, edge: &super::setup::Edge| {
-                    row[i] + edge.step_x * i64::from(dx) + edge.step_y * i64::from(dy)
-                };
-                if inside && e(0, e0) >= 0 && e(1, e1) >= 0 && e(2, e2) >= 0 {
+                let (a, b) = spans[dy as usize];
+                let x = qx + dx;
+                if x >= a && x < b {
                     mask |= 1 << k;
                 }
             }
@@ -89,11 +95,35 @@ pub(crate) fn triangle(
                 quad(tri, shader, planes, band, qx, qy, mask);
             }
             qx += 2;
-            row[0] += 2 * e0.step_x;
-            row[1] += 2 * e1.step_x;
-            row[2] += 2 * e2.step_x;
         }
         qy += 2;
+    }
+}
+
+/// The pixels of row `y` inside `tri`, as `[a, b)` within `[x0, x1)`
+/// (empty when `a >= b`): on the row an edge function is `c + step_x·x`,
+/// which is ≥ 0 from (or up to) one column, found by an exact integer
+/// division, so every pixel the per-pixel test would cover is covered and
+/// no other.
+#[inline]
+pub(crate) fn span(tri: &Triangle, y: i32, x0: i32, x1: i32) -> (i32, i32) {
+    let (mut a, mut b) = (i64::from(x0), i64::from(x1));
+    for e in &tri.edges {
+        let c = e.at_origin + e.step_y * i64::from(y);
+        if e.step_x > 0 {
+            // c + s·x ≥ 0  ⇔  x ≥ ⌈−c / s⌉ = −⌊c / s⌋.
+            a = a.max(-(c.div_euclid(e.step_x)));
+        } else if e.step_x < 0 {
+            // c + s·x ≥ 0  ⇔  x ≤ ⌊c / −s⌋.
+            b = b.min(c.div_euclid(-e.step_x) + 1);
+        } else if c < 0 {
+            return (x1, x1);
+        }
+    }
+    if a >= b {
+        (x1, x1)
+    } else {
+        (a as i32, b as i32)
     }
 }
 
@@ -209,6 +239,53 @@ fn quad(
         for c in 0..4 {
             if shader.color_mask[c] {
                 px[c] = out[c];
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pipeline::setup::{SUBPIXEL_BITS, edge};
+    use proptest::prelude::*;
+
+    /// A triangle with only its edges and bounds, from fixed-point vertices.
+    fn triangle(p: [(i64, i64); 3]) -> Option<Triangle> {
+        let det = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[1].1 - p[0].1) * (p[2].0 - p[0].0);
+        if det == 0 {
+            return None;
+        }
+        let p = if det < 0 { [p[0], p[2], p[1]] } else { p };
+        Some(Triangle {
+            draw: 0,
+            edges: [(0, 1), (1, 2), (2, 0)].map(|(i, j)| edge(p[i], p[j])),
+            bounds: [0, 0, 0, 0],
+            origin: (0.0, 0.0),
+            z: Plane::default(),
+            inv_w: Plane::default(),
+            planes: 0,
+            flat: 0,
+            front_facing: true,
+        })
+    }
+
+    proptest! {
+        /// A row's span holds exactly the pixels whose centres pass all three
+        /// edge tests, for small and for huge triangles.
+        #[test]
+        fn spans_are_the_pixels_the_edge_tests_cover(
+            coords in prop::array::uniform6(-(40i64 << SUBPIXEL_BITS)..(40i64 << SUBPIXEL_BITS)),
+            scale in prop::sample::select(vec![1i64, 1, 37, 1000]),
+            y in -45i32..45,
+        ) {
+            let p = [(coords[0], coords[1]), (coords[2], coords[3]), (coords[4], coords[5])]
+                .map(|(x, y)| (x * scale, y * scale));
+            let Some(tri) = triangle(p) else { return Ok(()) };
+            let (a, b) = span(&tri, y, -45, 45);
+            for x in -45..45 {
+                let inside = tri.edges.iter().all(|e| e.at(x, y) >= 0);
+                prop_assert_eq!(inside, x >= a && x < b, "x {} y {} span {:?}", x, y, (a, b));
             }
         }
     }

@@ -54,7 +54,7 @@ pub(crate) struct Edge {
 
 impl Edge {
     /// E at the centre of pixel (x, y).
-    #[inline]
+    #[cfg(test)]
     pub fn at(&self, x: i32, y: i32) -> i64 {
         self.at_origin + self.step_x * i64::from(x) + self.step_y * i64::from(y)
     }
@@ -306,7 +306,7 @@ pub(crate) const DEPTH_RESOLUTION: f32 = 1.0 / 16_777_216.0;
 /// The edge function of the directed edge `a → b`, positive on its left in
 /// the image (the interior of a triangle whose fixed-point area is
 /// positive), biased by the fill rule.
-fn edge(a: (i64, i64), b: (i64, i64)) -> Edge {
+pub(crate) fn edge(a: (i64, i64), b: (i64, i64)) -> Edge {
     // E(p) = (bx − ax)(py − ay) − (by − ay)(px − ax) = A·px + B·py + C.
     let step_a = a.1 - b.1;
     let step_b = b.0 - a.0;
