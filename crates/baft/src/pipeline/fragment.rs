@@ -101,6 +101,8 @@ pub(crate) struct Shader<'f> {
     pub color_mask: [bool; 4],
     /// Number of interpolated varyings.
     pub varyings: usize,
+    /// The 8-lane path, when it handles this state.
+    pub fast: Option<super::fast::FastPath>,
 }
 
 impl<'f> Shader<'f> {
@@ -150,7 +152,7 @@ impl<'f> Shader<'f> {
                 })
             })
             .collect();
-        Shader {
+        let mut shader = Shader {
             units,
             secondary: layout.secondary,
             lighting: state
@@ -175,7 +177,10 @@ impl<'f> Shader<'f> {
             }),
             color_mask: state.color_mask,
             varyings: layout.interpolated,
-        }
+            fast: None,
+        };
+        shader.fast = super::fast::FastPath::new(&shader);
+        shader
     }
 
     /// How much light the shadow tests let through at a fragment: the product

@@ -25,6 +25,7 @@ pub mod state;
 
 mod bin;
 mod clip;
+mod fast;
 mod fragment;
 mod raster;
 mod setup;
@@ -264,6 +265,8 @@ struct Scratch {
 /// Renders frames on a pool of threads.
 pub struct Renderer {
     pool: rayon::ThreadPool,
+    /// Whether draws may take the specialised 8-lane fragment path.
+    fast_paths: bool,
     scratch: Mutex<Scratch>,
     times: Mutex<StageTimes>,
 }
@@ -283,6 +286,7 @@ impl Renderer {
             .map_err(|e| Error::Parameter(format!("cannot start {threads} threads: {e}")))?;
         Ok(Renderer {
             pool,
+            fast_paths: true,
             scratch: Mutex::new(Scratch::default()),
             times: Mutex::new(StageTimes::default()),
         })
@@ -290,6 +294,15 @@ impl Renderer {
 
     pub fn threads(&self) -> usize {
         self.pool.current_num_threads()
+    }
+
+    /// This renderer with the specialised fragment paths on (the default)
+    /// or off. Off, every fragment goes through the per-pixel reference
+    /// code; the images are the same either way, bit for bit (tests check
+    /// it), only slower.
+    pub fn with_fast_paths(mut self, on: bool) -> Self {
+        self.fast_paths = on;
+        self
     }
 
     /// The time spent per stage since the last call (or since the renderer
@@ -352,7 +365,7 @@ impl Renderer {
             let binning_done = Instant::now();
             times.binning = binning_done - setup_done;
 
-            rasterize(frame, outs, &scratch.bins, target);
+            rasterize(frame, outs, &scratch.bins, target, self.fast_paths);
             times.raster = binning_done.elapsed();
         });
         *self.times.lock().unwrap_or_else(|e| e.into_inner()) += times;
@@ -445,11 +458,17 @@ fn set_up(
 }
 
 /// Rasterizes the bins, one band of rows per task.
-fn rasterize(frame: &Frame, outs: &[SetupOut], bins: &Bins, target: &mut Target) {
+fn rasterize(frame: &Frame, outs: &[SetupOut], bins: &Bins, target: &mut Target, fast: bool) {
     let shaders: Vec<Shader<'_>> = frame
         .live_draws()
         .iter()
-        .map(|d| Shader::new(&d.state, &Layout::new(&d.state)))
+        .map(|d| {
+            let mut shader = Shader::new(&d.state, &Layout::new(&d.state));
+            if !fast {
+                shader.fast = None;
+            }
+            shader
+        })
         .collect();
     let width = frame.width as usize;
     let band_len = width * BAND as usize;

@@ -81,6 +81,18 @@ pub(crate) fn triangle(
         let spans = [row(qy), row(qy + 1)];
         let lo = spans[0].0.min(spans[1].0);
         let hi = spans[0].1.max(spans[1].1);
+        if let Some(fast) = &shader.fast {
+            let mut bx = lo & !1;
+            while bx < hi {
+                let mask = super::fast::block_mask(bx, spans);
+                if mask != 0 {
+                    super::fast::block(tri, shader, fast, planes, band, bx, qy, mask);
+                }
+                bx += 4;
+            }
+            qy += 2;
+            continue;
+        }
         let mut qx = lo & !1;
         while qx < hi {
             let mut mask = 0u8;

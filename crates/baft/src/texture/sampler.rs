@@ -25,6 +25,7 @@ use glam::Vec4;
 
 use super::Texture;
 use super::image::TexImage;
+use crate::lanes::{F, I};
 
 named_enum! {
     /// A wrap mode (GL 1.5 §3.8.7), set separately for s and t.
@@ -406,6 +407,180 @@ impl<'t> Sampler<'t> {
     }
 }
 
+/// The largest |s| or |t| the 8-lane sampler takes: within it every floor,
+/// integer conversion and parity is exact in f32; lanes beyond it (or not
+/// finite) are sampled by the scalar code.
+const LANES_LIMIT: f32 = 4_194_304.0;
+
+impl Sampler<'_> {
+    /// [`Sampler::sample`] for the eight pixels of a 4x2 block (two quads,
+    /// see [`crate::lanes`]), quad `k` at level of detail `lambda[k]`; only
+    /// the lanes in `active` matter. Returns red, green, blue, alpha.
+    /// Bit-identical to the scalar code: the same arithmetic, lane by lane.
+    pub(crate) fn sample8(&self, s: F, t: F, lambda: [f32; 2], active: u8) -> [F; 4] {
+        let limit = F::splat(LANES_LIMIT);
+        let wild = !(s.abs().simd_lt(limit) & t.abs().simd_lt(limit)).to_bitmask() as u8;
+        if wild & active != 0 {
+            return self.sample8_scalar(s, t, lambda, active);
+        }
+        let choice = lambda.map(|l| self.levels_for(l));
+        let kind = |c: LevelChoice| match c {
+            LevelChoice::One(_, linear) => (false, linear),
+            LevelChoice::Two(_, _, linear) => (true, linear),
+        };
+        if kind(choice[0]) == kind(choice[1]) {
+            self.sample8_choice(s, t, choice)
+        } else {
+            // The quads filter differently (one magnified, one minified):
+            // each on its own, then the halves put together.
+            let a = self.sample8_choice(s, t, [choice[0]; 2]);
+            let b = self.sample8_choice(s, t, [choice[1]; 2]);
+            let right = crate::lanes::float_mask(I::new([0, 0, 0, 0, -1, -1, -1, -1]));
+            [0, 1, 2, 3].map(|c| right.select(b[c], a[c]))
+        }
+    }
+
+    /// The scalar sampler lane by lane, for lanes the 8-lane code cannot take.
+    fn sample8_scalar(&self, s: F, t: F, lambda: [f32; 2], active: u8) -> [F; 4] {
+        let (s, t) = (s.to_array(), t.to_array());
+        let mut out = [[0.0f32; 8]; 4];
+        for l in 0..8 {
+            if active & (1 << l) != 0 {
+                let v = self.sample(s[l], t[l], lambda[l / 4]);
+                for c in 0..4 {
+                    out[c][l] = v[c];
+                }
+            }
+        }
+        out.map(F::new)
+    }
+
+    /// Both quads read levels the same way (`choice`s of the same kind).
+    fn sample8_choice(&self, s: F, t: F, choice: [LevelChoice; 2]) -> [F; 4] {
+        match choice {
+            [LevelChoice::One(d0, linear), LevelChoice::One(d1, _)] => {
+                self.filter8([d0, d1], linear, s, t)
+            }
+            [
+                LevelChoice::Two(d0, f0, linear),
+                LevelChoice::Two(d1, f1, _),
+            ] => {
+                // eq. 3.21: t1 + (t2 − t1)·frac(λ), per quad.
+                let t1 = self.filter8([d0, d1], linear, s, t);
+                let t2 = self.filter8([d0 + 1, d1 + 1], linear, s, t);
+                let f = F::new(crate::lanes::per_quad(f0, f1));
+                [0, 1, 2, 3].map(|c| t1[c] + (t2[c] - t1[c]) * f)
+            }
+            _ => unreachable!("choices of one kind"),
+        }
+    }
+
+    /// NEAREST or LINEAR within level `d[k]` for quad `k`.
+    fn filter8(&self, d: [usize; 2], linear: bool, s: F, t: F) -> [F; 4] {
+        let lv = d.map(|d| &self.levels[d]);
+        let fw = F::new(crate::lanes::per_quad(lv[0].fwidth, lv[1].fwidth));
+        let fh = F::new(crate::lanes::per_quad(lv[0].fheight, lv[1].fheight));
+        if !linear {
+            // eq. 3.19.
+            let i = nearest_index8(wrap8(s, fw, self.wrap_s));
+            let j = nearest_index8(wrap8(t, fh, self.wrap_t));
+            return self.fetch8(lv, i, j);
+        }
+        // eq. 3.22–3.23.
+        let u = wrap8(s, fw, self.wrap_s).1 - F::splat(0.5);
+        let v = wrap8(t, fh, self.wrap_t).1 - F::splat(0.5);
+        let (fu, fv) = (u.floor(), v.floor());
+        let (alpha, beta) = (u - fu, v - fv);
+        let (mut i0, mut j0) = (fu.trunc_int(), fv.trunc_int());
+        let (mut i1, mut j1) = (i0 + I::splat(1), j0 + I::splat(1));
+        let w = I::new(crate::lanes::per_quad(lv[0].width, lv[1].width));
+        let h = I::new(crate::lanes::per_quad(lv[0].height, lv[1].height));
+        // REPEAT's rem_euclid: a wrapped coordinate is in [0, 1], so the
+        // indices are in [−1, N] and one addition or subtraction wraps them.
+        let wrap = |i: I, n: I| {
+            let i = i.simd_lt(I::splat(0)).select(i + n, i);
+            i.simd_ge(n).select(i - n, i)
+        };
+        if self.wrap_s == Wrap::Repeat {
+            (i0, i1) = (wrap(i0, w), wrap(i1, w));
+        }
+        if self.wrap_t == Wrap::Repeat {
+            (j0, j1) = (wrap(j0, h), wrap(j1, h));
+        }
+        let t00 = self.fetch8(lv, i0, j0);
+        let t10 = self.fetch8(lv, i1, j0);
+        let t01 = self.fetch8(lv, i0, j1);
+        let t11 = self.fetch8(lv, i1, j1);
+        [0, 1, 2, 3].map(|c| {
+            let bottom = t00[c] + (t10[c] - t00[c]) * alpha;
+            let top = t01[c] + (t11[c] - t01[c]) * alpha;
+            bottom + (top - bottom) * beta
+        })
+    }
+
+    /// Texels (i, j) of levels `lv` (lanes 0–3 from the first, 4–7 from the
+    /// second) as red, green, blue, alpha; the border colour outside.
+    #[inline]
+    fn fetch8(&self, lv: [&Level<'_>; 2], i: I, j: I) -> [F; 4] {
+        let w = I::new(crate::lanes::per_quad(lv[0].width, lv[1].width));
+        let h = I::new(crate::lanes::per_quad(lv[0].height, lv[1].height));
+        let zero = I::splat(0);
+        let inside = !i.simd_lt(zero) & !j.simd_lt(zero) & i.simd_lt(w) & j.simd_lt(h);
+        let index = inside.select(j * w + i, zero).to_array();
+        let mut texels = [0i32; 8];
+        for (l, texel) in texels.iter_mut().enumerate() {
+            let level = if l < 4 { lv[0] } else { lv[1] };
+            *texel = i32::from_le_bytes(level.texels[index[l] as usize]);
+        }
+        let texels = I::new(texels);
+        let inside = crate::lanes::float_mask(inside);
+        let byte = I::splat(0xff);
+        let border = self.border.to_array();
+        [0u32, 8, 16, 24]
+            .map(|shift| (texels >> shift) & byte)
+            .iter()
+            .enumerate()
+            .fold([F::splat(0.0); 4], |mut out, (c, v)| {
+                let value = v.round_float() * F::splat(INV_255);
+                out[c] = inside.select(value, F::splat(border[c]));
+                out
+            })
+    }
+}
+
+/// [`wrap_coord`] lane by lane, for finite lanes: `(s', u)`.
+#[inline]
+fn wrap8(s: F, n: F, mode: Wrap) -> (F, F) {
+    use crate::lanes::clamp;
+    let (zero, one, half) = (F::splat(0.0), F::splat(1.0), F::splat(0.5));
+    let to_edge = |s: F| {
+        let lo = half / n;
+        clamp(s, lo, one - lo)
+    };
+    let s = match mode {
+        Wrap::Repeat => s - s.floor(),
+        Wrap::Clamp => clamp(s, zero, one),
+        Wrap::ClampToEdge => to_edge(s),
+        Wrap::ClampToBorder => clamp(s, F::splat(-0.5) / n, one + half / n),
+        Wrap::MirroredRepeat => {
+            let f = s.floor();
+            let frac = s - f;
+            let odd = crate::lanes::float_mask((f.trunc_int() & I::splat(1)).simd_eq(I::splat(1)));
+            to_edge(odd.select(one - frac, frac))
+        }
+    };
+    (s, s * n)
+}
+
+/// [`nearest_index`] lane by lane.
+#[inline]
+fn nearest_index8((s, u): (F, F)) -> I {
+    let last = crate::lanes::float_mask(I::splat(-1));
+    let at_one = s.simd_eq(F::splat(1.0)) & last;
+    let at_one: I = wide::bytemuck::cast(at_one);
+    at_one.select(u.trunc_int() - I::splat(1), u.floor().trunc_int())
+}
+
 /// The levels a λ reads: one (with LINEAR or NEAREST within it), or two
 /// blended by the fraction.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -539,6 +714,70 @@ mod tests {
             let a = smp.sample(s + ks as f32, t + kt as f32, 0.0);
             let b = smp.sample(s, t, 0.0);
             prop_assert_eq!(texel_of(a), texel_of(b));
+        }
+    }
+
+    /// A texture of `w`x`h` texels of pseudo-random colours, with a box
+    /// mip chain.
+    fn noise_texture(w: u32, h: u32, seed: u32) -> Texture {
+        let mut x = seed.wrapping_mul(2654435761).wrapping_add(1);
+        let texels = (0..w * h)
+            .map(|_| {
+                x ^= x << 13;
+                x ^= x >> 17;
+                x ^= x << 5;
+                x.to_le_bytes()
+            })
+            .collect();
+        Texture::new(Format::Rgba, TexImage::new(w, h, texels).unwrap()).with_box_mipmaps()
+    }
+
+    /// A coordinate: ordinary, near texel edges, large, or not finite.
+    fn coordinate() -> impl Strategy<Value = f32> {
+        prop_oneof![
+            6 => -3.0f32..4.0,
+            2 => (-64i32..64).prop_map(|k| k as f32 / 16.0),
+            1 => prop::sample::select(vec![0.0f32, -0.0, 1.0, 1.0 - f32::EPSILON / 2.0, -1e-9,
+                4_194_303.5, 4_194_304.0, 1e9, -3e10, f32::INFINITY, f32::NAN]),
+        ]
+    }
+
+    proptest! {
+        /// The 8-lane sampler returns, bit for bit, what the scalar sampler
+        /// does for every lane it is asked for, under every wrap mode and
+        /// filter, at magnification and minification, with two quads
+        /// filtering alike or differently.
+        #[test]
+        fn eight_lanes_sample_exactly_as_one(
+            (w, h) in (1u32..11, 1u32..11),
+            seed in any::<u32>(),
+            wrap_s in prop::sample::select(Wrap::ALL.to_vec()),
+            wrap_t in prop::sample::select(Wrap::ALL.to_vec()),
+            mag in prop::sample::select(MagFilter::ALL.to_vec()),
+            min in prop::sample::select(MinFilter::ALL.to_vec()),
+            s in prop::array::uniform8(coordinate()),
+            t in prop::array::uniform8(coordinate()),
+            lambda in prop::array::uniform2(prop_oneof![-2.0f32..6.0, Just(0.5), Just(0.0), Just(f32::NAN)]),
+            active in 1u8..=255,
+        ) {
+            let tex = noise_texture(w, h, seed);
+            let p = SamplerParams {
+                wrap_s, wrap_t, mag_filter: mag, min_filter: min,
+                border_color: [0.25, 0.5, 0.75, 1.0],
+                ..SamplerParams::default()
+            };
+            let smp = Sampler::new(&tex, &p, 0.0).unwrap();
+            let got = smp.sample8(F::new(s), F::new(t), lambda, active).map(|c| c.to_array());
+            for l in 0..8 {
+                if active & (1 << l) == 0 {
+                    continue;
+                }
+                let want = smp.sample(s[l], t[l], lambda[l / 4]).to_array();
+                for c in 0..4 {
+                    prop_assert_eq!(got[c][l].to_bits(), want[c].to_bits(),
+                        "lane {} channel {}: s {} t {} λ {}", l, c, s[l], t[l], lambda[l / 4]);
+                }
+            }
         }
     }
 

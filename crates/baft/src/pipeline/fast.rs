@@ -1,0 +1,288 @@
+//! The fast fragment path: 4x2 blocks of pixels (two 2x2 quads) shaded in
+//! the eight lanes of a vector, for the draws most scenes make.
+//!
+//! A draw takes this path when its fragment state is among what it
+//! handles: at most one 2-D texture unit (any filter, wrap mode, format and
+//! environment), colours interpolated or flat, the secondary colour, any
+//! depth function with or without writes — and no per-pixel lighting,
+//! fragment texgen, cube map, shadow test, alpha test, stencil, blending or
+//! colour mask. Everything else goes through the per-pixel code in
+//! `raster`, which is the reference: this path does the same arithmetic
+//! in the same order, lane by lane, and its images are bit-identical (a
+//! property test renders random triangles both ways).
+//!
+//! What the state decides is decided once per draw ([`FastPath::new`]):
+//! which colour varyings the environment reads, whether λ is needed, the
+//! depth function. Per block only the arithmetic remains.
+
+use super::fragment::{Lookup, Shader, Unit};
+use super::raster::Band;
+use super::setup::{Plane, Triangle};
+use super::state::{CompareFunc, TexEnvMode};
+use super::vertex::COLOR;
+use crate::lanes::{F, I, LANE_DX, LANE_DY, clamp, float_mask, glam_clamp};
+use crate::texture::{Format, Sampler};
+
+/// A draw's fragment state as the fast path runs it.
+pub(crate) struct FastPath {
+    /// The depth function and whether depths are written; `None`: no test.
+    depth: Option<(CompareFunc, bool)>,
+    /// Whether the texture environment reads the fragment's RGB and alpha.
+    rgb: bool,
+    alpha: bool,
+    /// Where the secondary colour sits, if it is added.
+    secondary: Option<usize>,
+}
+
+impl FastPath {
+    /// The fast path for `shader`'s state, if it handles that state.
+    pub fn new(shader: &Shader<'_>) -> Option<Self> {
+        let plain = shader.lighting.is_none()
+            && shader.alpha_test.is_none()
+            && shader.stencil.is_none()
+            && shader.shadows.is_empty()
+            && shader.blend.is_none()
+            && shader.color_mask == [true; 4]
+            && shader.units.len() <= 1;
+        if !plain {
+            return None;
+        }
+        let (rgb, alpha) = match shader.units.first() {
+            None => (true, true),
+            Some(unit) => {
+                if unit.fragment_texgen.is_some() || !matches!(unit.lookup, Lookup::TwoD(_)) {
+                    return None;
+                }
+                color_needs(unit.env.mode, unit.format)
+            }
+        };
+        Some(FastPath {
+            depth: shader
+                .depth
+                .test
+                .then_some((shader.depth.func, shader.depth.write)),
+            rgb,
+            alpha,
+            secondary: shader.secondary,
+        })
+    }
+}
+
+/// Which of the fragment colour's RGB and alpha the environment `mode`
+/// reads for a texture of `format` (GL 1.5 table 3.22; see `tex_env`).
+fn color_needs(mode: TexEnvMode, format: Format) -> (bool, bool) {
+    let has_alpha = matches!(
+        format,
+        Format::Alpha | Format::LuminanceAlpha | Format::Rgba
+    );
+    match (mode, format) {
+        (TexEnvMode::Replace, Format::Alpha) => (true, false),
+        (TexEnvMode::Replace, Format::Intensity) => (false, false),
+        (TexEnvMode::Replace, _) if has_alpha => (false, false),
+        (TexEnvMode::Replace, _) => (false, true),
+        (TexEnvMode::Decal, Format::Rgb) => (false, true),
+        _ => (true, true),
+    }
+}
+
+/// Shades the pixels of the 4x2 block at column `bx`, row `by` (both even)
+/// that `active` holds (bit `l` for lane `l`, see [`crate::lanes`]).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub(crate) fn block(
+    tri: &Triangle,
+    shader: &Shader<'_>,
+    fast: &FastPath,
+    planes: &[Plane],
+    band: &mut Band<'_>,
+    bx: i32,
+    by: i32,
+    mut active: u8,
+) {
+    let xs = I::splat(bx) + I::new(LANE_DX);
+    let ys = I::splat(by) + I::new(LANE_DY);
+    // `setup::eval`, lane by lane: a + (x + ½ − x0)·dx + (y + ½ − y0)·dy.
+    let half = F::splat(0.5);
+    let fx = (xs.round_float() + half) - F::splat(tri.origin.0);
+    let fy = (ys.round_float() + half) - F::splat(tri.origin.1);
+    let eval = |p: &Plane| F::splat(p.a) + fx * F::splat(p.dx) + fy * F::splat(p.dy);
+
+    let mut index = [0usize; 8];
+    for (l, i) in index.iter_mut().enumerate() {
+        *i = (by + LANE_DY[l] - band.y0) as usize * band.width + (bx + LANE_DX[l]) as usize;
+    }
+    let z = clamp(eval(&tri.z), F::splat(0.0), F::splat(1.0));
+    if let Some((func, _)) = fast.depth {
+        let mut stored = [0.0f32; 8];
+        for l in 0..8 {
+            if active & (1 << l) != 0 {
+                stored[l] = band.depth[index[l]];
+            }
+        }
+        active &= depth_passes(func, z, F::new(stored));
+        if active == 0 {
+            return;
+        }
+    }
+
+    // Perspective-correct varyings: plane(v/w) · w, flat ones as they are.
+    let w = F::splat(1.0) / eval(&tri.inv_w);
+    let flat = usize::from(tri.flat);
+    let var = |i: usize| {
+        let e = eval(&planes[i]);
+        if i < flat { e } else { e * w }
+    };
+    let zero = F::splat(0.0);
+    let rgb = |at: usize| [var(at), var(at + 1), var(at + 2)];
+    let [r, g, b] = if fast.rgb { rgb(COLOR) } else { [zero; 3] };
+    let a = if fast.alpha { var(COLOR + 3) } else { zero };
+    let mut color = [r, g, b, a];
+
+    if let Some(unit) = shader.units.first() {
+        let Lookup::TwoD(sampler) = &unit.lookup else {
+            unreachable!("the fast path samples 2-D textures")
+        };
+        let at = unit.coords;
+        let (s, t, q) = (var(at), var(at + 1), var(at + 3));
+        let lambda = if unit.needs_lod {
+            lods(sampler, s, t, q)
+        } else {
+            [0.0; 2]
+        };
+        let inv_q = F::splat(1.0) / q;
+        let texel = sampler.sample8(s * inv_q, t * inv_q, lambda, active);
+        color = tex_env8(unit, color, texel);
+    }
+    if let Some(at) = fast.secondary {
+        let one = F::splat(1.0);
+        let sec = rgb(at);
+        color = [
+            (color[0] + sec[0]).fast_min(one),
+            (color[1] + sec[1]).fast_min(one),
+            (color[2] + sec[2]).fast_min(one),
+            (color[3] + zero).fast_min(one),
+        ];
+    }
+
+    if let Some((_, true)) = fast.depth {
+        let z = z.to_array();
+        for l in 0..8 {
+            if active & (1 << l) != 0 {
+                band.depth[index[l]] = z[l];
+            }
+        }
+    }
+    // `target::to_unorm8`: clamped, scaled, rounded to nearest.
+    let unorm = |c: F| {
+        let v = glam_clamp(c, zero, F::splat(1.0)) * F::splat(255.0) + half;
+        v.trunc_int().to_array()
+    };
+    let [r, g, b, a] = color.map(unorm);
+    for l in 0..8 {
+        if active & (1 << l) != 0 {
+            band.color[index[l]] = [r[l] as u8, g[l] as u8, b[l] as u8, a[l] as u8];
+        }
+    }
+}
+
+/// The lanes of `active` whose depth `z` passes `func` against `stored`.
+#[inline]
+fn depth_passes(func: CompareFunc, z: F, stored: F) -> u8 {
+    let pass = match func {
+        CompareFunc::Never => return 0,
+        CompareFunc::Always => return 0xff,
+        CompareFunc::Less => z.simd_lt(stored),
+        CompareFunc::Equal => z.simd_eq(stored),
+        CompareFunc::Lequal => z.simd_le(stored),
+        CompareFunc::Greater => z.simd_gt(stored),
+        CompareFunc::Notequal => !z.simd_eq(stored),
+        CompareFunc::Gequal => z.simd_ge(stored),
+    };
+    pass.to_bitmask() as u8
+}
+
+/// λ of the block's two quads, as `Unit::lod` computes it from each quad's
+/// first three pixels.
+#[inline]
+fn lods(sampler: &Sampler<'_>, s: F, t: F, q: F) -> [f32; 2] {
+    let (s, t) = ((s / q).to_array(), (t / q).to_array());
+    [0, 4].map(|k| {
+        sampler.lod(
+            s[k + 1] - s[k],
+            t[k + 1] - t[k],
+            s[k + 2] - s[k],
+            t[k + 2] - t[k],
+        )
+    })
+}
+
+/// `fragment::tex_env` lane by lane.
+#[inline]
+fn tex_env8(unit: &Unit<'_>, cf: [F; 4], ct: [F; 4]) -> [F; 4] {
+    let format = unit.format;
+    let cc = unit.env.color;
+    let [c0, c1, c2, a] = cf;
+    let c = [c0, c1, c2];
+    let t = [ct[0], ct[1], ct[2]];
+    let ta = ct[3];
+    let one = F::splat(1.0);
+    let has_color = format != Format::Alpha;
+    let has_alpha = matches!(
+        format,
+        Format::Alpha | Format::LuminanceAlpha | Format::Rgba
+    );
+    let each = |f: &dyn Fn(usize) -> F| [f(0), f(1), f(2)];
+    let (rgb, alpha) = match unit.env.mode {
+        TexEnvMode::Replace => match format {
+            Format::Alpha => (c, ta),
+            Format::Intensity => (t, ta),
+            _ if has_alpha => (t, ta),
+            _ => (t, a),
+        },
+        TexEnvMode::Modulate => {
+            let rgb = if has_color { each(&|i| c[i] * t[i]) } else { c };
+            (rgb, a * ta)
+        }
+        TexEnvMode::Decal => match format {
+            Format::Rgb => (t, a),
+            Format::Rgba => (each(&|i| c[i] * (one - ta) + t[i] * ta), a),
+            _ => (c, a),
+        },
+        TexEnvMode::Blend => {
+            let k = cc.to_array();
+            let rgb = if has_color {
+                each(&|i| c[i] * (one - t[i]) + F::splat(k[i]) * t[i])
+            } else {
+                c
+            };
+            let alpha = if format == Format::Intensity {
+                a * (one - ta) + F::splat(k[3]) * ta
+            } else {
+                a * ta
+            };
+            (rgb, alpha)
+        }
+        TexEnvMode::Add => {
+            let rgb = if has_color { each(&|i| c[i] + t[i]) } else { c };
+            let alpha = if format == Format::Intensity {
+                a + ta
+            } else {
+                a * ta
+            };
+            (rgb, alpha)
+        }
+    };
+    let zero = F::splat(0.0);
+    [rgb[0], rgb[1], rgb[2], alpha].map(|v| glam_clamp(v, zero, one))
+}
+
+/// The active lanes of a block from the spans of its two rows.
+#[inline]
+pub(crate) fn block_mask(bx: i32, spans: [(i32, i32); 2]) -> u8 {
+    let xs = I::splat(bx) + I::new(LANE_DX);
+    let row = |k: usize| LANE_DY.map(|dy| if dy == 0 { spans[0].0 } else { spans[1].0 })[k];
+    let lo = I::new(std::array::from_fn(row));
+    let hi = I::new(LANE_DY.map(|dy| if dy == 0 { spans[0].1 } else { spans[1].1 }));
+    let inside = !xs.simd_lt(lo) & xs.simd_lt(hi);
+    float_mask(inside).to_bitmask() as u8
+}
