@@ -11,11 +11,25 @@
 
 pub(crate) use wide::{f32x8 as F, i32x8 as I};
 
-/// Lane `l`'s pixel offset in its block: lanes 0–3 are the left quad's
-/// top-left, top-right, bottom-left, bottom-right pixels, lanes 4–7 the
-/// right quad's (the scalar rasterizer's quad order).
-pub(crate) const LANE_DX: [i32; 8] = [0, 1, 0, 1, 2, 3, 2, 3];
-pub(crate) const LANE_DY: [i32; 8] = [0, 0, 1, 1, 0, 0, 1, 1];
+/// Lane `l`'s pixel offset in its 4x2 block, row by row: lanes 0–3 are the
+/// top row, 4–7 the bottom one (rows count down), so each row is four
+/// neighbouring pixels in memory. The left 2x2 quad is lanes 0, 1, 4, 5,
+/// the right one 2, 3, 6, 7 (see [`quad`]).
+pub(crate) const LANE_DX: [i32; 8] = [0, 1, 2, 3, 0, 1, 2, 3];
+pub(crate) const LANE_DY: [i32; 8] = [0, 0, 0, 0, 1, 1, 1, 1];
+
+/// The quad (0: left, 1: right) lane `l` belongs to.
+#[inline]
+pub(crate) const fn quad(l: usize) -> usize {
+    (l >> 1) & 1
+}
+
+/// The first lane of quad `k`, its top-left pixel: then `+ 1` is its
+/// top-right pixel and `+ 4` its bottom-left one.
+#[inline]
+pub(crate) const fn quad_origin(k: usize) -> usize {
+    2 * k
+}
 
 /// `f32::clamp` lane by lane: NaN stays NaN.
 #[inline]
@@ -37,15 +51,35 @@ pub(crate) fn float_mask(m: I) -> F {
     wide::bytemuck::cast(m)
 }
 
-/// The lanes of `x` for quad 0 (lanes 0–3) from `a`, quad 1 from `b`.
+/// Eight lanes, those of quad 0 (see [`quad`]) `a`, those of quad 1 `b`.
 #[inline]
 pub(crate) fn per_quad<T: Copy>(a: T, b: T) -> [T; 8] {
-    [a, a, a, a, b, b, b, b]
+    [a, a, b, b, a, a, b, b]
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn quads_are_two_by_two() {
+        for k in 0..2 {
+            let o = quad_origin(k);
+            assert_eq!(
+                (LANE_DX[o + 1], LANE_DY[o + 1]),
+                (LANE_DX[o] + 1, LANE_DY[o])
+            );
+            assert_eq!(
+                (LANE_DX[o + 4], LANE_DY[o + 4]),
+                (LANE_DX[o], LANE_DY[o] + 1)
+            );
+            assert_eq!(LANE_DX[o] % 2, 0);
+            for l in [o, o + 1, o + 4, o + 5] {
+                assert_eq!(quad(l), k);
+                assert_eq!(per_quad(0, 1)[l], k);
+            }
+        }
+    }
 
     #[test]
     fn clamps_mirror_their_scalar_counterparts() {

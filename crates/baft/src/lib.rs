@@ -34,7 +34,7 @@
 //! # Ok::<(), baft::Error>(())
 //! ```
 
-#![forbid(unsafe_code)]
+#![deny(unsafe_code)]
 
 /// A fixed-function enum whose values have scene-file names: the enum, its
 /// `NAMES` (in declaration order), `parse` and `name`.

@@ -20,7 +20,7 @@ use super::raster::Band;
 use super::setup::{Plane, Triangle};
 use super::state::{CompareFunc, TexEnvMode};
 use super::vertex::COLOR;
-use crate::lanes::{F, I, LANE_DX, LANE_DY, clamp, float_mask, glam_clamp};
+use crate::lanes::{F, I, LANE_DX, LANE_DY, clamp, float_mask, glam_clamp, quad_origin};
 use crate::texture::{Format, Sampler};
 
 /// A draw's fragment state as the fast path runs it.
@@ -107,19 +107,30 @@ pub(crate) fn block(
     let fy = (ys.round_float() + half) - F::splat(tri.origin.1);
     let eval = |p: &Plane| F::splat(p.a) + fx * F::splat(p.dx) + fy * F::splat(p.dy);
 
-    let mut index = [0usize; 8];
-    for (l, i) in index.iter_mut().enumerate() {
-        *i = (by + LANE_DY[l] - band.y0) as usize * band.width + (bx + LANE_DX[l]) as usize;
-    }
+    // The block's rows in the band, four neighbouring pixels each: lane l
+    // is pixel `rows[l / 4] + l % 4`. A block with every lane active is
+    // inside the band (spans end at its right edge), so its rows are read
+    // and written whole; otherwise only the active lanes are touched.
+    let row0 = (by - band.y0) as usize * band.width + bx as usize;
+    let rows = [row0, row0 + band.width];
+    let pixel = |l: usize| rows[l / 4] + l % 4;
     let z = clamp(eval(&tri.z), F::splat(0.0), F::splat(1.0));
     if let Some((func, _)) = fast.depth {
-        let mut stored = [0.0f32; 8];
-        for l in 0..8 {
-            if active & (1 << l) != 0 {
-                stored[l] = band.depth[index[l]];
-            }
-        }
-        active &= depth_passes(func, z, F::new(stored));
+        let stored = if active == 0xff {
+            let (top, bottom) = (&band.depth[rows[0]..][..4], &band.depth[rows[1]..][..4]);
+            F::new(std::array::from_fn(|l| {
+                if l < 4 { top[l] } else { bottom[l - 4] }
+            }))
+        } else {
+            F::new(std::array::from_fn(|l| {
+                if active & (1 << l) != 0 {
+                    band.depth[pixel(l)]
+                } else {
+                    0.0
+                }
+            }))
+        };
+        active &= depth_passes(func, z, stored);
         if active == 0 {
             return;
         }
@@ -165,22 +176,28 @@ pub(crate) fn block(
     }
 
     if let Some((_, true)) = fast.depth {
-        let z = z.to_array();
-        for l in 0..8 {
-            if active & (1 << l) != 0 {
-                band.depth[index[l]] = z[l];
-            }
-        }
+        store(band.depth, rows, active, z.to_array());
     }
-    // `target::to_unorm8`: clamped, scaled, rounded to nearest.
-    let unorm = |c: F| {
-        let v = glam_clamp(c, zero, F::splat(1.0)) * F::splat(255.0) + half;
-        v.trunc_int().to_array()
-    };
+    // `target::to_unorm8`: clamped, scaled, rounded to nearest; packed as
+    // the bytes R, G, B, A of a little-endian word.
+    let unorm = |c: F| (glam_clamp(c, zero, F::splat(1.0)) * F::splat(255.0) + half).trunc_int();
     let [r, g, b, a] = color.map(unorm);
-    for l in 0..8 {
-        if active & (1 << l) != 0 {
-            band.color[index[l]] = [r[l] as u8, g[l] as u8, b[l] as u8, a[l] as u8];
+    let words: [i32; 8] = (r | (g << 8_u32) | (b << 16_u32) | (a << 24_u32)).to_array();
+    store(band.color, rows, active, words.map(i32::to_le_bytes));
+}
+
+/// Writes the lanes of `values` that `active` holds to their pixels of
+/// `buffer` (lane l at `rows[l / 4] + l % 4`).
+#[inline]
+fn store<T: Copy>(buffer: &mut [T], rows: [usize; 2], active: u8, values: [T; 8]) {
+    if active == 0xff {
+        buffer[rows[0]..][..4].copy_from_slice(&values[..4]);
+        buffer[rows[1]..][..4].copy_from_slice(&values[4..]);
+    } else {
+        for (l, &v) in values.iter().enumerate() {
+            if active & (1 << l) != 0 {
+                buffer[rows[l / 4] + l % 4] = v;
+            }
         }
     }
 }
@@ -206,13 +223,10 @@ fn depth_passes(func: CompareFunc, z: F, stored: F) -> u8 {
 #[inline]
 fn lods(sampler: &Sampler<'_>, s: F, t: F, q: F) -> [f32; 2] {
     let (s, t) = ((s / q).to_array(), (t / q).to_array());
-    [0, 4].map(|k| {
-        sampler.lod(
-            s[k + 1] - s[k],
-            t[k + 1] - t[k],
-            s[k + 2] - s[k],
-            t[k + 2] - t[k],
-        )
+    [0, 1].map(|k| {
+        // The quad's top-left, top-right and bottom-left pixels.
+        let (o, x, y) = (quad_origin(k), quad_origin(k) + 1, quad_origin(k) + 4);
+        sampler.lod(s[x] - s[o], t[x] - t[o], s[y] - s[o], t[y] - t[o])
     })
 }
 

@@ -8,18 +8,23 @@
 //! does not when the magnification and minification filters are the same
 //! non-mipmap filter), and the texgen left for the fragment stage.
 
+use arrayvec::ArrayVec;
 use glam::{Vec3, Vec4};
 
+use super::state::MAX_TEXTURE_UNITS;
 use super::state::{
     AlphaTest, Blend, BlendFactor, CompareFunc, DepthState, DrawState, TexEnv, TexEnvMode,
 };
 use super::state::{ShadowTest, StencilState, TexGen};
-use super::vertex::{Layout, generate};
+use super::vertex::{Layout, MAX_SHADOWS, generate};
 use crate::light::{Lighting, Shade};
 use crate::texture::{CubeSampler, Format, MagFilter, MinFilter, Sampler, TextureKind};
 use glam::Mat4;
 
 /// How a unit looks its texture up.
+// A 2-D sampler holds its levels in place (a cube map's six are boxed):
+// boxing it would allocate per draw and frame, and shaders are few.
+#[allow(clippy::large_enum_variant)]
 pub(crate) enum Lookup<'f> {
     /// A 2-D texture at (s/q, t/q).
     TwoD(Sampler<'f>),
@@ -88,14 +93,15 @@ impl Unit<'_> {
 
 /// One draw's fragment state, prepared for the rasterizer.
 pub(crate) struct Shader<'f> {
-    pub units: Vec<Unit<'f>>,
+    /// In place (like the samplers' levels): a shader allocates nothing.
+    pub units: ArrayVec<Unit<'f>, MAX_TEXTURE_UNITS>,
     pub secondary: Option<usize>,
     /// Per-pixel lighting: the lighting and where normal and eye position sit.
     pub lighting: Option<(&'f Lighting, usize)>,
     pub alpha_test: Option<PreparedAlphaTest>,
     pub stencil: Option<StencilState>,
     /// Shadow tests and where their coordinates sit among the varyings.
-    pub shadows: Vec<(&'f ShadowTest, usize)>,
+    pub shadows: ArrayVec<(&'f ShadowTest, usize), MAX_SHADOWS>,
     pub depth: DepthState,
     pub blend: Option<Blend>,
     pub color_mask: [bool; 4],

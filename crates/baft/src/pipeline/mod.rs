@@ -260,6 +260,20 @@ struct Scratch {
     jobs: Vec<SetupJob>,
     outs: Vec<SetupOut>,
     bins: Bins,
+    /// The memory of the frame's shaders, always empty between frames (a
+    /// shader borrows its frame, see [`recycle`]).
+    shaders: Vec<Shader<'static>>,
+}
+
+/// An empty vector of `T<'b>` in the memory of `v`'s `T<'a>`: the elements
+/// are dropped and the allocation is kept (`collect` reuses a vector's
+/// buffer in place when the element layouts match, as here). Lets a
+/// renderer keep memory for values that borrow one frame.
+fn recycle<'a, 'b>(mut v: Vec<Shader<'a>>) -> Vec<Shader<'b>> {
+    v.clear();
+    v.into_iter()
+        .map(|_| unreachable!("the vector is empty"))
+        .collect()
 }
 
 /// Renders frames on a pool of threads.
@@ -365,7 +379,16 @@ impl Renderer {
             let binning_done = Instant::now();
             times.binning = binning_done - setup_done;
 
-            rasterize(frame, outs, &scratch.bins, target, self.fast_paths);
+            let mut shaders = recycle(std::mem::take(&mut scratch.shaders));
+            shaders.extend(frame.live_draws().iter().map(|d| {
+                let mut shader = Shader::new(&d.state, &Layout::new(&d.state));
+                if !self.fast_paths {
+                    shader.fast = None;
+                }
+                shader
+            }));
+            rasterize(frame, outs, &scratch.bins, &shaders, target);
+            scratch.shaders = recycle(shaders);
             times.raster = binning_done.elapsed();
         });
         *self.times.lock().unwrap_or_else(|e| e.into_inner()) += times;
@@ -458,18 +481,13 @@ fn set_up(
 }
 
 /// Rasterizes the bins, one band of rows per task.
-fn rasterize(frame: &Frame, outs: &[SetupOut], bins: &Bins, target: &mut Target, fast: bool) {
-    let shaders: Vec<Shader<'_>> = frame
-        .live_draws()
-        .iter()
-        .map(|d| {
-            let mut shader = Shader::new(&d.state, &Layout::new(&d.state));
-            if !fast {
-                shader.fast = None;
-            }
-            shader
-        })
-        .collect();
+fn rasterize(
+    frame: &Frame,
+    outs: &[SetupOut],
+    bins: &Bins,
+    shaders: &[Shader<'_>],
+    target: &mut Target,
+) {
     let width = frame.width as usize;
     let band_len = width * BAND as usize;
     let (color, depth, stencil) = (&mut target.color, &mut target.depth, &mut target.stencil);

@@ -69,6 +69,10 @@ pub(crate) fn triangle(
     }
     let start = tri.planes as usize;
     let planes = &planes[start..start + shader.varyings];
+    if let Some(fast) = &shader.fast {
+        fast_blocks(tri, shader, fast, planes, band, [x0, y0, x1, y1]);
+        return;
+    }
     let mut qy = y0 & !1;
     while qy < y1 {
         let row = |y: i32| {
@@ -81,18 +85,6 @@ pub(crate) fn triangle(
         let spans = [row(qy), row(qy + 1)];
         let lo = spans[0].0.min(spans[1].0);
         let hi = spans[0].1.max(spans[1].1);
-        if let Some(fast) = &shader.fast {
-            let mut bx = lo & !1;
-            while bx < hi {
-                let mask = super::fast::block_mask(bx, spans);
-                if mask != 0 {
-                    super::fast::block(tri, shader, fast, planes, band, bx, qy, mask);
-                }
-                bx += 4;
-            }
-            qy += 2;
-            continue;
-        }
         let mut qx = lo & !1;
         while qx < hi {
             let mut mask = 0u8;
@@ -109,6 +101,63 @@ pub(crate) fn triangle(
             qx += 2;
         }
         qy += 2;
+    }
+}
+
+/// The columns the fast path shades before it moves down to the next pair
+/// of rows: the texels a 4x2 block reads are mostly those its neighbours
+/// read, so walking the band in squares of about this width keeps them in
+/// the first-level cache, where walking whole rows (1920 pixels and more)
+/// would evict them before the next row comes back to them.
+const CHUNK: i32 = 16;
+
+/// [`triangle`] for draws on the fast path: 4x2 blocks of pixels (see
+/// `fast`), the band walked in chunks of [`CHUNK`] columns. Pixels of one
+/// triangle are independent of each other, so the order changes nothing.
+fn fast_blocks(
+    tri: &Triangle,
+    shader: &Shader<'_>,
+    fast: &super::fast::FastPath,
+    planes: &[Plane],
+    band: &mut Band<'_>,
+    [x0, y0, x1, y1]: [i32; 4],
+) {
+    const PAIRS: usize = (super::bin::BAND / 2) as usize;
+    let top = y0 & !1;
+    let pairs = ((y1 - top + 1) / 2) as usize;
+    debug_assert!(pairs <= PAIRS, "a band holds {PAIRS} pairs of rows");
+    let mut spans = [[(x1, x1); 2]; PAIRS];
+    let (mut lo, mut hi) = (x1, x0);
+    for (p, pair) in spans.iter_mut().enumerate().take(pairs) {
+        for (k, span_k) in pair.iter_mut().enumerate() {
+            let y = top + 2 * p as i32 + k as i32;
+            if y >= y0 && y < y1 {
+                *span_k = span(tri, y, x0, x1);
+            }
+        }
+        let (a, b) = (pair[0].0.min(pair[1].0), pair[0].1.max(pair[1].1));
+        if a < b {
+            (lo, hi) = (lo.min(a), hi.max(b));
+        }
+    }
+    let mut cx = lo & !3;
+    while cx < hi {
+        for (p, pair) in spans.iter().enumerate().take(pairs) {
+            let a = pair[0].0.min(pair[1].0).max(cx);
+            let b = pair[0].1.max(pair[1].1).min(cx + CHUNK);
+            // Blocks at multiples of 4 (chunks are too), so that no block
+            // straddles two chunks.
+            let mut bx = a & !3;
+            while bx < b {
+                let mask = super::fast::block_mask(bx, *pair);
+                if mask != 0 {
+                    let by = top + 2 * p as i32;
+                    super::fast::block(tri, shader, fast, planes, band, bx, by, mask);
+                }
+                bx += 4;
+            }
+        }
+        cx += CHUNK;
     }
 }
 

@@ -277,7 +277,7 @@ impl TextureUnit {
 pub const MAX_TEXTURE_UNITS: usize = 4;
 
 /// Everything one draw call needs: the GL state at the time of `glEnd`.
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct DrawState {
     pub modelview: Mat4,
     pub projection: Mat4,
@@ -396,6 +396,68 @@ pub struct ShadowTest {
     /// Samples k x k texels around the fragment's (percentage-closer
     /// filtering); 1 is a single sample.
     pub pcf: u32,
+}
+
+impl Clone for DrawState {
+    fn clone(&self) -> Self {
+        let mut state = DrawState::new(0, 0);
+        state.clone_from(self);
+        state
+    }
+
+    /// Field by field, the lists into the memory they already have: a
+    /// [`super::Frame`] recording the same draws frame after frame
+    /// allocates nothing.
+    fn clone_from(&mut self, source: &Self) {
+        let DrawState {
+            modelview,
+            projection,
+            viewport,
+            normalize,
+            lighting,
+            shade_model,
+            textures,
+            cull,
+            front_face,
+            depth,
+            polygon_offset,
+            alpha_test,
+            blend,
+            color_mask,
+            scissor,
+            stencil,
+            shadows,
+        } = source;
+        self.modelview = *modelview;
+        self.projection = *projection;
+        self.viewport = *viewport;
+        self.normalize = *normalize;
+        match (&mut self.lighting, lighting) {
+            (Some(to), Some(from)) => {
+                let Lighting {
+                    lights,
+                    model,
+                    front,
+                    back,
+                } = from;
+                to.lights.clone_from(lights);
+                (to.model, to.front, to.back) = (*model, *front, *back);
+            }
+            (to, from) => *to = from.clone(),
+        }
+        self.shade_model = *shade_model;
+        self.textures.clone_from(textures);
+        self.cull = *cull;
+        self.front_face = *front_face;
+        self.depth = *depth;
+        self.polygon_offset = *polygon_offset;
+        self.alpha_test = *alpha_test;
+        self.blend = *blend;
+        self.color_mask = *color_mask;
+        self.scissor = *scissor;
+        self.stencil = *stencil;
+        self.shadows.clone_from(shadows);
+    }
 }
 
 impl DrawState {

@@ -868,10 +868,16 @@ impl Scene {
                 * model;
         }
         let world = pass.premultiply.map_or(model, |m| m * model);
-        state.modelview = finite(v.view * world, &what())?;
+        // `what` formats a message: only when there is one to give.
+        let modelview = v.view * world;
+        state.modelview = if modelview.is_finite() {
+            modelview
+        } else {
+            finite(modelview, &what())?
+        };
         state.viewport = Viewport::full(v.width, v.height);
         state.stencil = pass.stencil;
-        state.shadows = pass.shadows.clone();
+        state.shadows.clone_from(&pass.shadows);
         if let Some(func) = pass.depth_func {
             state.depth.func = func;
         }

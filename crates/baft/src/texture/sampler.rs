@@ -21,10 +21,11 @@
 //! REPEAT the two indices wrap modulo the size, so the filter blends across
 //! the seam.
 
+use arrayvec::ArrayVec;
 use glam::Vec4;
 
 use super::Texture;
-use super::image::TexImage;
+use super::image::{Format, TexImage};
 use crate::lanes::{F, I};
 
 named_enum! {
@@ -142,7 +143,9 @@ impl<'t> Level<'t> {
 
 /// A texture and its parameters, prepared once per draw for sampling.
 pub struct Sampler<'t> {
-    levels: Vec<Level<'t>>,
+    /// Held in place, so that preparing a sampler (every draw, every
+    /// frame) allocates nothing.
+    levels: ArrayVec<Level<'t>, MAX_LEVELS>,
     wrap_s: Wrap,
     wrap_t: Wrap,
     mag: MagFilter,
@@ -153,9 +156,25 @@ pub struct Sampler<'t> {
     max_lod: f32,
     /// λ above which the minification filter applies (§3.8.9).
     c: f32,
+    /// What the 8-lane sampler may skip for this texture.
+    channels: Channels,
+}
+
+/// Channels the 8-lane sampler need not compute. With REPEAT on both axes
+/// no lane reads the border colour, and then a format that stores alpha
+/// 255 (RGB, L: see `Format::convert`) has alpha exactly `1` everywhere
+/// (the filters' weighted means of equal values are that value), and one
+/// that stores R = G = B (L, LA, I) needs its red channel only.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Channels {
+    grey: bool,
+    opaque: bool,
 }
 
 const INV_255: f32 = 1.0 / 255.0;
+
+/// The most levels a chain has: ⌊log2 MAX_TEXTURE_SIZE⌋ + 1.
+const MAX_LEVELS: usize = super::image::MAX_TEXTURE_SIZE.ilog2() as usize + 1;
 
 #[inline]
 fn texel_to_vec4(t: [u8; 4]) -> Vec4 {
@@ -173,7 +192,18 @@ impl<'t> Sampler<'t> {
     /// Returns `None` if the texture is not complete for these parameters
     /// (§3.8.10): GL then behaves as if texturing were disabled.
     pub fn new(texture: &'t Texture, params: &SamplerParams, unit_bias: f32) -> Option<Self> {
-        Sampler::for_levels(texture.levels(), params, unit_bias)
+        let mut sampler = Sampler::for_levels(texture.levels(), params, unit_bias)?;
+        if (params.wrap_s, params.wrap_t) == (Wrap::Repeat, Wrap::Repeat) {
+            let format = texture.format();
+            sampler.channels = Channels {
+                grey: matches!(
+                    format,
+                    Format::Luminance | Format::LuminanceAlpha | Format::Intensity
+                ),
+                opaque: matches!(format, Format::Rgb | Format::Luminance),
+            };
+        }
+        Some(sampler)
     }
 
     /// As [`Sampler::new`], for one chain of levels (a cube map's face).
@@ -184,7 +214,8 @@ impl<'t> Sampler<'t> {
     ) -> Option<Self> {
         let base = params.base_level as usize;
         let base_image = stored.get(base)?;
-        let mut levels = vec![Level::new(base_image)];
+        let mut levels = ArrayVec::new();
+        levels.push(Level::new(base_image));
         if params.min_filter.uses_mipmaps() {
             // Levels base..=q with q = min(p, max_level), p = ⌊log2 max side⌋ + base.
             let p =
@@ -237,6 +268,7 @@ impl<'t> Sampler<'t> {
                 params.max_lod.max(params.min_lod)
             },
             c,
+            channels: Channels::default(),
         })
     }
 
@@ -256,7 +288,7 @@ impl<'t> Sampler<'t> {
         let (dudx, dvdx, dudy, dvdy) = (dsdx * w, dtdx * h, dsdy * w, dtdy * h);
         let rho2 = (dudx * dudx + dvdx * dvdx).max(dudy * dudy + dvdy * dvdy);
         // log2 √x = ½ log2 x: one logarithm, no square root.
-        let lambda = 0.5 * rho2.log2() + self.bias;
+        let lambda = 0.5 * log2(rho2) + self.bias;
         lambda.clamp(self.min_lod, self.max_lod)
     }
 
@@ -435,7 +467,7 @@ impl Sampler<'_> {
             // each on its own, then the halves put together.
             let a = self.sample8_choice(s, t, [choice[0]; 2]);
             let b = self.sample8_choice(s, t, [choice[1]; 2]);
-            let right = crate::lanes::float_mask(I::new([0, 0, 0, 0, -1, -1, -1, -1]));
+            let right = crate::lanes::float_mask(I::new(crate::lanes::per_quad(0, -1)));
             [0, 1, 2, 3].map(|c| right.select(b[c], a[c]))
         }
     }
@@ -446,7 +478,7 @@ impl Sampler<'_> {
         let mut out = [[0.0f32; 8]; 4];
         for l in 0..8 {
             if active & (1 << l) != 0 {
-                let v = self.sample(s[l], t[l], lambda[l / 4]);
+                let v = self.sample(s[l], t[l], lambda[crate::lanes::quad(l)]);
                 for c in 0..4 {
                     out[c][l] = v[c];
                 }
@@ -511,42 +543,121 @@ impl Sampler<'_> {
         let t10 = self.fetch8(lv, i1, j0);
         let t01 = self.fetch8(lv, i0, j1);
         let t11 = self.fetch8(lv, i1, j1);
-        [0, 1, 2, 3].map(|c| {
+        let lerp = |c: usize| {
             let bottom = t00[c] + (t10[c] - t00[c]) * alpha;
             let top = t01[c] + (t11[c] - t01[c]) * alpha;
             bottom + (top - bottom) * beta
-        })
+        };
+        let r = lerp(0);
+        let [g, b] = if self.channels.grey {
+            [r; 2]
+        } else {
+            [lerp(1), lerp(2)]
+        };
+        let a = if self.channels.opaque {
+            F::splat(OPAQUE)
+        } else {
+            lerp(3)
+        };
+        [r, g, b, a]
     }
 
-    /// Texels (i, j) of levels `lv` (lanes 0–3 from the first, 4–7 from the
-    /// second) as red, green, blue, alpha; the border colour outside.
+    /// Texels (i, j) of levels `lv` (quad k's lanes from `lv[k]`) as red,
+    /// green, blue, alpha; the border colour outside. With REPEAT on both
+    /// axes the wrapped indices are always inside, and the channels that
+    /// `self.channels` makes known are not unpacked.
     #[inline]
     fn fetch8(&self, lv: [&Level<'_>; 2], i: I, j: I) -> [F; 4] {
         let w = I::new(crate::lanes::per_quad(lv[0].width, lv[1].width));
+        if self.wrap_s == Wrap::Repeat && self.wrap_t == Wrap::Repeat {
+            let words = gather8(lv, j * w + i);
+            let r = unpack8(words, 0);
+            let [g, b] = if self.channels.grey {
+                [r; 2]
+            } else {
+                [unpack8(words, 8), unpack8(words, 16)]
+            };
+            let a = if self.channels.opaque {
+                F::splat(OPAQUE)
+            } else {
+                unpack8(words, 24)
+            };
+            return [r, g, b, a];
+        }
         let h = I::new(crate::lanes::per_quad(lv[0].height, lv[1].height));
         let zero = I::splat(0);
         let inside = !i.simd_lt(zero) & !j.simd_lt(zero) & i.simd_lt(w) & j.simd_lt(h);
-        let index = inside.select(j * w + i, zero).to_array();
-        let mut texels = [0i32; 8];
-        for (l, texel) in texels.iter_mut().enumerate() {
-            let level = if l < 4 { lv[0] } else { lv[1] };
-            *texel = i32::from_le_bytes(level.texels[index[l] as usize]);
-        }
-        let texels = I::new(texels);
+        let words = gather8(lv, inside.select(j * w + i, zero));
+        let texels = [0, 8, 16, 24].map(|shift| unpack8(words, shift));
         let inside = crate::lanes::float_mask(inside);
-        let byte = I::splat(0xff);
         let border = self.border.to_array();
-        [0u32, 8, 16, 24]
-            .map(|shift| (texels >> shift) & byte)
-            .iter()
-            .enumerate()
-            .fold([F::splat(0.0); 4], |mut out, (c, v)| {
-                let value = v.round_float() * F::splat(INV_255);
-                out[c] = inside.select(value, F::splat(border[c]));
-                out
-            })
+        [0, 1, 2, 3].map(|c| inside.select(texels[c], F::splat(border[c])))
     }
 }
+
+/// Texel `index[l]` of `lv[quad(l)]` (see [`crate::lanes::quad`]) for each
+/// lane `l`, as little-endian RGBA words. Every index must be inside its
+/// level.
+#[inline]
+#[allow(unsafe_code)]
+fn gather8(lv: [&Level<'_>; 2], index: I) -> I {
+    // The callers' indices are inside (REPEAT's wrap, or the inside test);
+    // clamping them costs two instructions and makes the reads below safe
+    // whatever the lanes hold (those of pixels outside the triangle are
+    // not even finite, sometimes).
+    let last = |l: &Level<'_>| i32::try_from(l.texels.len() - 1).unwrap_or(i32::MAX);
+    let index = index
+        .max(I::splat(0))
+        .min(I::new(crate::lanes::per_quad(last(lv[0]), last(lv[1]))));
+    let lanes: [i32; 8] = index.to_array();
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    {
+        use std::arch::x86_64::{
+            __m256i, _mm256_i32gather_epi32, _mm256_mask_i32gather_epi32, _mm256_setzero_si256,
+        };
+        let (a, b) = (
+            lv[0].texels.as_ptr().cast::<i32>(),
+            lv[1].texels.as_ptr().cast::<i32>(),
+        );
+        let (left, right): ([i32; 8], [i32; 8]) =
+            (crate::lanes::per_quad(-1, 0), crate::lanes::per_quad(0, -1));
+        // SAFETY: AVX2 is enabled at compile time (the cfg above). Every
+        // lane's index was just clamped into the texels of its quad's level, which are `[u8; 4]`, so each 4-byte read at
+        // `base + 4·index` is in bounds (gathers need no alignment); the
+        // masked gathers read only the lanes whose mask is set, the left
+        // quad's from `a`, the right quad's from `b`. `[i32; 8]` and
+        // `__m256i` are the same 32 bytes.
+        let words: [i32; 8] = unsafe {
+            let index = std::mem::transmute::<[i32; 8], __m256i>(lanes);
+            let v = if std::ptr::eq(a, b) {
+                _mm256_i32gather_epi32::<4>(a, index)
+            } else {
+                let left = std::mem::transmute::<[i32; 8], __m256i>(left);
+                let right = std::mem::transmute::<[i32; 8], __m256i>(right);
+                let v = _mm256_mask_i32gather_epi32::<4>(_mm256_setzero_si256(), a, index, left);
+                _mm256_mask_i32gather_epi32::<4>(v, b, index, right)
+            };
+            std::mem::transmute::<__m256i, [i32; 8]>(v)
+        };
+        I::new(words)
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "avx2")))]
+    {
+        I::new(std::array::from_fn(|l| {
+            i32::from_le_bytes(lv[crate::lanes::quad(l)].texels[lanes[l] as usize])
+        }))
+    }
+}
+
+/// The channel at bit `shift` of RGBA words, in [0, 1]: `texel_to_vec4`
+/// lane by lane.
+#[inline]
+fn unpack8(words: I, shift: u32) -> F {
+    ((words >> shift) & I::splat(0xff)).round_float() * F::splat(INV_255)
+}
+
+/// A stored alpha of 255 as the sampler reads it.
+const OPAQUE: f32 = 255.0 * INV_255;
 
 /// [`wrap_coord`] lane by lane, for finite lanes: `(s', u)`.
 #[inline]
@@ -637,6 +748,45 @@ fn nearest_index(w: Wrapped) -> i32 {
     }
 }
 
+/// log2 `x` for λ, inline and the same on every machine: basic IEEE
+/// operations only (libm's `log2f` is a call, 6% of a trilinear frame,
+/// and differs between C libraries). Within 2·10⁻⁷ of the exact value,
+/// plus the rounding of the result (tested against f64 over every binade); exact at powers of two; −∞ at
+/// 0 (and ±0), ∞ at ∞, NaN for NaN and negative numbers.
+#[inline]
+pub(crate) fn log2(x: f32) -> f32 {
+    if !(x > 0.0 && x < f32::INFINITY) {
+        return if x == 0.0 {
+            f32::NEG_INFINITY
+        } else if x == f32::INFINITY {
+            x
+        } else {
+            f32::NAN
+        };
+    }
+    // Subnormals scaled into the normal range, exactly.
+    let (x, shift) = if x < f32::MIN_POSITIVE {
+        (x * 8_388_608.0, 23)
+    } else {
+        (x, 0)
+    };
+    let bits = x.to_bits();
+    let mut e = (bits >> 23) as i32 - 127 - shift;
+    // x = m·2^e with m in [√½, √2), so that |f| below is at most 0.172.
+    let mut m = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
+    if m > std::f32::consts::SQRT_2 {
+        m *= 0.5;
+        e += 1;
+    }
+    // log2 m = (2 / ln 2)·atanh f, f = (m − 1)/(m + 1): the odd series to
+    // f⁹ (the next term is below 10⁻¹⁰).
+    let f = (m - 1.0) / (m + 1.0);
+    let f2 = f * f;
+    const K: f32 = 2.0 * std::f32::consts::LOG2_E;
+    let series = f * (K + f2 * (K / 3.0 + f2 * (K / 5.0 + f2 * (K / 7.0 + f2 * (K / 9.0)))));
+    e as f32 + series
+}
+
 /// `x.floor()` without a call: on x86-64 before SSE4.1, `f32::floor` is a
 /// call into libm (5% of a textured frame, measured with perf). Values of
 /// 2^23 and beyond are integers already; NaN gives 0.
@@ -654,6 +804,39 @@ mod tests {
     use super::*;
     use crate::texture::{Texture, image::Format};
     use proptest::prelude::*;
+
+    #[test]
+    fn log2_is_close_to_the_exact_value() {
+        assert_eq!(log2(0.0), f32::NEG_INFINITY);
+        assert_eq!(log2(-0.0), f32::NEG_INFINITY);
+        assert_eq!(log2(f32::INFINITY), f32::INFINITY);
+        assert!(log2(f32::NAN).is_nan() && log2(-1.0).is_nan());
+        for e in -149i32..128 {
+            let x = if e >= -126 {
+                f32::from_bits(((e + 127) as u32) << 23)
+            } else {
+                f32::from_bits(1 << (e + 149))
+            };
+            assert_eq!(log2(x), e as f32, "2^{e}");
+        }
+        // Every binade (subnormals too), 4096 values in each.
+        let mut worst = 0.0f64;
+        for e in -149..128 {
+            for k in 0..4096u32 {
+                let x = 2f64.powi(e) * (1.0 + f64::from(k) / 4096.0);
+                let x = x as f32;
+                if x == 0.0 || !x.is_finite() {
+                    continue;
+                }
+                // Beyond 2·10⁻⁷, what rounding e + series to f32 costs.
+                let exact = f64::from(x).log2();
+                let allowed = 2e-7 + f64::from(f32::EPSILON) * exact.abs();
+                let err = (f64::from(log2(x)) - exact).abs();
+                worst = worst.max(err / allowed);
+            }
+        }
+        assert!(worst <= 1.0, "worst error {worst} of what is allowed");
+    }
 
     /// A texture whose texel (i, j) has red = j and green = i.
     fn coords_texture(w: u32, h: u32) -> Texture {
@@ -772,10 +955,10 @@ mod tests {
                 if active & (1 << l) == 0 {
                     continue;
                 }
-                let want = smp.sample(s[l], t[l], lambda[l / 4]).to_array();
+                let want = smp.sample(s[l], t[l], lambda[crate::lanes::quad(l)]).to_array();
                 for c in 0..4 {
                     prop_assert_eq!(got[c][l].to_bits(), want[c].to_bits(),
-                        "lane {} channel {}: s {} t {} λ {}", l, c, s[l], t[l], lambda[l / 4]);
+                        "lane {} channel {}: s {} t {} λ {}", l, c, s[l], t[l], lambda[crate::lanes::quad(l)]);
                 }
             }
         }
