@@ -1,31 +1,59 @@
 //! Eight pixels at a time: the lane types of the fast fragment paths and
 //! the few operations whose scalar counterparts must be mirrored exactly.
 //!
-//! The fast paths shade a 4x2 block of pixels, two 2x2 quads side by side,
-//! in the lanes of [`F`] and [`I`] (`wide`'s 8-lane vectors, AVX where the
-//! CPU has it). They do the same IEEE operations in the same order as the
-//! scalar code, so their results are bit-identical to it: no fused
-//! multiply-add, divisions as divisions, and comparisons and clamps that
-//! treat NaN as the scalar code does (`f32::clamp` keeps a NaN, glam's
-//! `Vec4::clamp` turns it into the lower bound).
+//! The fast paths shade a block of [`ROW`]x2 pixels, [`QUADS`] 2x2 quads
+//! side by side, in the lanes of [`F`] and [`I`] (`wide`'s 8-lane vectors,
+//! AVX where the CPU has it). The code is written for any even number of
+//! quads: 16 lanes (`f32x16`, AVX-512 here) measured no faster on the fill
+//! benchmark and wastes more lanes on small triangles. They do the same
+//! IEEE operations in the same order as the scalar code, so their results
+//! are bit-identical to it: no fused multiply-add, divisions as divisions,
+//! and comparisons and clamps that treat NaN as the scalar code does
+//! (`f32::clamp` keeps a NaN, glam's `Vec4::clamp` turns it into the lower
+//! bound).
 
 pub(crate) use wide::{f32x8 as F, i32x8 as I};
 
-/// Lane `l`'s pixel offset in its 4x2 block, row by row: lanes 0–3 are the
-/// top row, 4–7 the bottom one (rows count down), so each row is four
-/// neighbouring pixels in memory. The left 2x2 quad is lanes 0, 1, 4, 5,
-/// the right one 2, 3, 6, 7 (see [`quad`]).
-pub(crate) const LANE_DX: [i32; 8] = [0, 1, 2, 3, 0, 1, 2, 3];
-pub(crate) const LANE_DY: [i32; 8] = [0, 0, 0, 0, 1, 1, 1, 1];
+/// Lanes per vector.
+pub(crate) const LANES: usize = 8;
+/// Pixels per row of a block: lanes `0..ROW` are its top row, `ROW..` its
+/// bottom row (rows count down), each row neighbouring pixels in memory.
+pub(crate) const ROW: usize = LANES / 2;
+/// 2x2 quads per block.
+pub(crate) const QUADS: usize = ROW / 2;
+/// One bit per lane.
+pub(crate) type Mask = u8;
+/// Every lane.
+pub(crate) const FULL: Mask = Mask::MAX;
 
-/// The quad (0: left, 1: right) lane `l` belongs to.
+/// Lane `l`'s pixel offset in its block: `(l % ROW, l / ROW)`.
+pub(crate) const LANE_DX: [i32; LANES] = {
+    let mut dx = [0; LANES];
+    let mut l = 0;
+    while l < LANES {
+        dx[l] = (l % ROW) as i32;
+        l += 1;
+    }
+    dx
+};
+pub(crate) const LANE_DY: [i32; LANES] = {
+    let mut dy = [0; LANES];
+    let mut l = 0;
+    while l < LANES {
+        dy[l] = (l / ROW) as i32;
+        l += 1;
+    }
+    dy
+};
+
+/// The quad lane `l` belongs to, counted from the left.
 #[inline]
 pub(crate) const fn quad(l: usize) -> usize {
-    (l >> 1) & 1
+    (l % ROW) / 2
 }
 
 /// The first lane of quad `k`, its top-left pixel: then `+ 1` is its
-/// top-right pixel and `+ 4` its bottom-left one.
+/// top-right pixel and `+ ROW` its bottom-left one.
 #[inline]
 pub(crate) const fn quad_origin(k: usize) -> usize {
     2 * k
@@ -51,10 +79,10 @@ pub(crate) fn float_mask(m: I) -> F {
     wide::bytemuck::cast(m)
 }
 
-/// Eight lanes, those of quad 0 (see [`quad`]) `a`, those of quad 1 `b`.
+/// Lane values from one value per quad (see [`quad`]).
 #[inline]
-pub(crate) fn per_quad<T: Copy>(a: T, b: T) -> [T; 8] {
-    [a, a, b, b, a, a, b, b]
+pub(crate) fn per_quad<T: Copy>(values: [T; QUADS]) -> [T; LANES] {
+    std::array::from_fn(|l| values[quad(l)])
 }
 
 #[cfg(test)]
@@ -63,27 +91,39 @@ mod tests {
 
     #[test]
     fn quads_are_two_by_two() {
-        for k in 0..2 {
+        let ids: [usize; QUADS] = std::array::from_fn(|k| k);
+        let mut seen = [0; QUADS];
+        #[allow(clippy::needless_range_loop)]
+        for k in 0..QUADS {
             let o = quad_origin(k);
-            assert_eq!(
-                (LANE_DX[o + 1], LANE_DY[o + 1]),
-                (LANE_DX[o] + 1, LANE_DY[o])
-            );
-            assert_eq!(
-                (LANE_DX[o + 4], LANE_DY[o + 4]),
-                (LANE_DX[o], LANE_DY[o] + 1)
-            );
-            assert_eq!(LANE_DX[o] % 2, 0);
-            for l in [o, o + 1, o + 4, o + 5] {
+            let right = (LANE_DX[o + 1], LANE_DY[o + 1]);
+            let below = (LANE_DX[o + ROW], LANE_DY[o + ROW]);
+            assert_eq!(right, (LANE_DX[o] + 1, LANE_DY[o]));
+            assert_eq!(below, (LANE_DX[o], LANE_DY[o] + 1));
+            assert_eq!((LANE_DX[o] % 2, LANE_DY[o]), (0, 0));
+            for l in [o, o + 1, o + ROW, o + ROW + 1] {
                 assert_eq!(quad(l), k);
-                assert_eq!(per_quad(0, 1)[l], k);
+                assert_eq!(per_quad(ids)[l], k);
+                seen[k] += 1;
             }
         }
+        assert_eq!(seen, [4; QUADS]);
     }
 
     #[test]
     fn clamps_mirror_their_scalar_counterparts() {
-        let xs = [-1.5f32, -0.0, 0.0, 0.25, 1.0, 2.0, f32::NAN, f32::INFINITY];
+        let values = [
+            -1.5f32,
+            -0.0,
+            0.0,
+            0.25,
+            1.0,
+            2.0,
+            f32::NAN,
+            f32::INFINITY,
+            -1e30,
+        ];
+        let xs: [f32; LANES] = std::array::from_fn(|l| values[l % values.len()]);
         let got = clamp(F::new(xs), F::splat(0.0), F::splat(1.0)).to_array();
         let glam = glam_clamp(F::new(xs), F::splat(0.0), F::splat(1.0)).to_array();
         for (k, x) in xs.iter().enumerate() {

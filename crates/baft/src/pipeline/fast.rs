@@ -1,5 +1,6 @@
-//! The fast fragment path: 4x2 blocks of pixels (two 2x2 quads) shaded in
-//! the eight lanes of a vector, for the draws most scenes make.
+//! The fast fragment path: blocks of 4x2 pixels (two 2x2 quads) shaded in
+//! the eight lanes of a vector (see `crate::lanes`), for the draws most
+//! scenes make.
 //!
 //! A draw takes this path when its fragment state is among what it
 //! handles: at most one 2-D texture unit (any filter, wrap mode, format and
@@ -20,7 +21,10 @@ use super::raster::Band;
 use super::setup::{Plane, Triangle};
 use super::state::{CompareFunc, TexEnvMode};
 use super::vertex::COLOR;
-use crate::lanes::{F, I, LANE_DX, LANE_DY, clamp, float_mask, glam_clamp, quad_origin};
+use crate::lanes::{
+    F, FULL, I, LANE_DX, LANE_DY, LANES, Mask, QUADS, ROW, clamp, float_mask, glam_clamp,
+    quad_origin,
+};
 use crate::texture::{Format, Sampler};
 
 /// A draw's fragment state as the fast path runs it.
@@ -85,7 +89,7 @@ fn color_needs(mode: TexEnvMode, format: Format) -> (bool, bool) {
     }
 }
 
-/// Shades the pixels of the 4x2 block at column `bx`, row `by` (both even)
+/// Shades the pixels of the block at column `bx`, row `by` (both even)
 /// that `active` holds (bit `l` for lane `l`, see [`crate::lanes`]).
 #[allow(clippy::too_many_arguments)]
 #[inline]
@@ -97,7 +101,7 @@ pub(crate) fn block(
     band: &mut Band<'_>,
     bx: i32,
     by: i32,
-    mut active: u8,
+    mut active: Mask,
 ) {
     let xs = I::splat(bx) + I::new(LANE_DX);
     let ys = I::splat(by) + I::new(LANE_DY);
@@ -107,19 +111,19 @@ pub(crate) fn block(
     let fy = (ys.round_float() + half) - F::splat(tri.origin.1);
     let eval = |p: &Plane| F::splat(p.a) + fx * F::splat(p.dx) + fy * F::splat(p.dy);
 
-    // The block's rows in the band, four neighbouring pixels each: lane l
-    // is pixel `rows[l / 4] + l % 4`. A block with every lane active is
+    // The block's rows in the band, `ROW` neighbouring pixels each: lane l
+    // is pixel `rows[l / ROW] + l % ROW`. A block with every lane active is
     // inside the band (spans end at its right edge), so its rows are read
     // and written whole; otherwise only the active lanes are touched.
     let row0 = (by - band.y0) as usize * band.width + bx as usize;
     let rows = [row0, row0 + band.width];
-    let pixel = |l: usize| rows[l / 4] + l % 4;
+    let pixel = |l: usize| rows[l / ROW] + l % ROW;
     let z = clamp(eval(&tri.z), F::splat(0.0), F::splat(1.0));
     if let Some((func, _)) = fast.depth {
-        let stored = if active == 0xff {
-            let (top, bottom) = (&band.depth[rows[0]..][..4], &band.depth[rows[1]..][..4]);
+        let stored = if active == FULL {
+            let (top, bottom) = (&band.depth[rows[0]..][..ROW], &band.depth[rows[1]..][..ROW]);
             F::new(std::array::from_fn(|l| {
-                if l < 4 { top[l] } else { bottom[l - 4] }
+                if l < ROW { top[l] } else { bottom[l - ROW] }
             }))
         } else {
             F::new(std::array::from_fn(|l| {
@@ -158,11 +162,11 @@ pub(crate) fn block(
         let lambda = if unit.needs_lod {
             lods(sampler, s, t, q)
         } else {
-            [0.0; 2]
+            [0.0; QUADS]
         };
         let inv_q = F::splat(1.0) / q;
-        let texel = sampler.sample8(s * inv_q, t * inv_q, lambda, active);
-        color = tex_env8(unit, color, texel);
+        let texel = sampler.sample_lanes(s * inv_q, t * inv_q, lambda, active);
+        color = tex_env_lanes(unit, color, texel);
     }
     if let Some(at) = fast.secondary {
         let one = F::splat(1.0);
@@ -182,21 +186,21 @@ pub(crate) fn block(
     // the bytes R, G, B, A of a little-endian word.
     let unorm = |c: F| (glam_clamp(c, zero, F::splat(1.0)) * F::splat(255.0) + half).trunc_int();
     let [r, g, b, a] = color.map(unorm);
-    let words: [i32; 8] = (r | (g << 8_u32) | (b << 16_u32) | (a << 24_u32)).to_array();
+    let words: [i32; LANES] = (r | (g << 8_u32) | (b << 16_u32) | (a << 24_u32)).to_array();
     store(band.color, rows, active, words.map(i32::to_le_bytes));
 }
 
 /// Writes the lanes of `values` that `active` holds to their pixels of
-/// `buffer` (lane l at `rows[l / 4] + l % 4`).
+/// `buffer` (lane l at `rows[l / ROW] + l % ROW`).
 #[inline]
-fn store<T: Copy>(buffer: &mut [T], rows: [usize; 2], active: u8, values: [T; 8]) {
-    if active == 0xff {
-        buffer[rows[0]..][..4].copy_from_slice(&values[..4]);
-        buffer[rows[1]..][..4].copy_from_slice(&values[4..]);
+fn store<T: Copy>(buffer: &mut [T], rows: [usize; 2], active: Mask, values: [T; LANES]) {
+    if active == FULL {
+        buffer[rows[0]..][..ROW].copy_from_slice(&values[..ROW]);
+        buffer[rows[1]..][..ROW].copy_from_slice(&values[ROW..]);
     } else {
         for (l, &v) in values.iter().enumerate() {
             if active & (1 << l) != 0 {
-                buffer[rows[l / 4] + l % 4] = v;
+                buffer[rows[l / ROW] + l % ROW] = v;
             }
         }
     }
@@ -204,10 +208,10 @@ fn store<T: Copy>(buffer: &mut [T], rows: [usize; 2], active: u8, values: [T; 8]
 
 /// The lanes of `active` whose depth `z` passes `func` against `stored`.
 #[inline]
-fn depth_passes(func: CompareFunc, z: F, stored: F) -> u8 {
+fn depth_passes(func: CompareFunc, z: F, stored: F) -> Mask {
     let pass = match func {
         CompareFunc::Never => return 0,
-        CompareFunc::Always => return 0xff,
+        CompareFunc::Always => return FULL,
         CompareFunc::Less => z.simd_lt(stored),
         CompareFunc::Equal => z.simd_eq(stored),
         CompareFunc::Lequal => z.simd_le(stored),
@@ -215,24 +219,24 @@ fn depth_passes(func: CompareFunc, z: F, stored: F) -> u8 {
         CompareFunc::Notequal => !z.simd_eq(stored),
         CompareFunc::Gequal => z.simd_ge(stored),
     };
-    pass.to_bitmask() as u8
+    pass.to_bitmask() as Mask
 }
 
-/// λ of the block's two quads, as `Unit::lod` computes it from each quad's
+/// λ of the block's quads, as `Unit::lod` computes it from each quad's
 /// first three pixels.
 #[inline]
-fn lods(sampler: &Sampler<'_>, s: F, t: F, q: F) -> [f32; 2] {
+fn lods(sampler: &Sampler<'_>, s: F, t: F, q: F) -> [f32; QUADS] {
     let (s, t) = ((s / q).to_array(), (t / q).to_array());
-    [0, 1].map(|k| {
+    std::array::from_fn(|k| {
         // The quad's top-left, top-right and bottom-left pixels.
-        let (o, x, y) = (quad_origin(k), quad_origin(k) + 1, quad_origin(k) + 4);
+        let (o, x, y) = (quad_origin(k), quad_origin(k) + 1, quad_origin(k) + ROW);
         sampler.lod(s[x] - s[o], t[x] - t[o], s[y] - s[o], t[y] - t[o])
     })
 }
 
 /// `fragment::tex_env` lane by lane.
 #[inline]
-fn tex_env8(unit: &Unit<'_>, cf: [F; 4], ct: [F; 4]) -> [F; 4] {
+fn tex_env_lanes(unit: &Unit<'_>, cf: [F; 4], ct: [F; 4]) -> [F; 4] {
     let format = unit.format;
     let cc = unit.env.color;
     let [c0, c1, c2, a] = cf;
@@ -292,11 +296,11 @@ fn tex_env8(unit: &Unit<'_>, cf: [F; 4], ct: [F; 4]) -> [F; 4] {
 
 /// The active lanes of a block from the spans of its two rows.
 #[inline]
-pub(crate) fn block_mask(bx: i32, spans: [(i32, i32); 2]) -> u8 {
+pub(crate) fn block_mask(bx: i32, spans: [(i32, i32); 2]) -> Mask {
     let xs = I::splat(bx) + I::new(LANE_DX);
     let row = |k: usize| LANE_DY.map(|dy| if dy == 0 { spans[0].0 } else { spans[1].0 })[k];
     let lo = I::new(std::array::from_fn(row));
     let hi = I::new(LANE_DY.map(|dy| if dy == 0 { spans[0].1 } else { spans[1].1 }));
     let inside = !xs.simd_lt(lo) & xs.simd_lt(hi);
-    float_mask(inside).to_bitmask() as u8
+    float_mask(inside).to_bitmask() as Mask
 }

@@ -111,8 +111,11 @@ pub(crate) fn triangle(
 /// would evict them before the next row comes back to them.
 const CHUNK: i32 = 16;
 
-/// [`triangle`] for draws on the fast path: 4x2 blocks of pixels (see
-/// `fast`), the band walked in chunks of [`CHUNK`] columns. Pixels of one
+/// The width of a fast-path block.
+const ROW: i32 = crate::lanes::ROW as i32;
+const _: () = assert!(CHUNK % ROW == 0, "blocks tile chunks");
+
+/// [`triangle`] for draws on the fast path: blocks of pixels (see `fast`), the band walked in chunks of [`CHUNK`] columns. Pixels of one
 /// triangle are independent of each other, so the order changes nothing.
 fn fast_blocks(
     tri: &Triangle,
@@ -140,21 +143,21 @@ fn fast_blocks(
             (lo, hi) = (lo.min(a), hi.max(b));
         }
     }
-    let mut cx = lo & !3;
+    let mut cx = lo & !(ROW - 1);
     while cx < hi {
         for (p, pair) in spans.iter().enumerate().take(pairs) {
             let a = pair[0].0.min(pair[1].0).max(cx);
             let b = pair[0].1.max(pair[1].1).min(cx + CHUNK);
-            // Blocks at multiples of 4 (chunks are too), so that no block
-            // straddles two chunks.
-            let mut bx = a & !3;
+            // Blocks at multiples of their width (chunks are too), so that
+            // no block straddles two chunks.
+            let mut bx = a & !(ROW - 1);
             while bx < b {
                 let mask = super::fast::block_mask(bx, *pair);
                 if mask != 0 {
                     let by = top + 2 * p as i32;
                     super::fast::block(tri, shader, fast, planes, band, bx, by, mask);
                 }
-                bx += 4;
+                bx += ROW;
             }
         }
         cx += CHUNK;

@@ -26,7 +26,7 @@ use glam::Vec4;
 
 use super::Texture;
 use super::image::{Format, TexImage};
-use crate::lanes::{F, I};
+use crate::lanes::{F, I, LANES, Mask, QUADS, float_mask, per_quad, quad};
 
 named_enum! {
     /// A wrap mode (GL 1.5 §3.8.7), set separately for s and t.
@@ -156,11 +156,11 @@ pub struct Sampler<'t> {
     max_lod: f32,
     /// λ above which the minification filter applies (§3.8.9).
     c: f32,
-    /// What the 8-lane sampler may skip for this texture.
+    /// What the vector sampler may skip for this texture.
     channels: Channels,
 }
 
-/// Channels the 8-lane sampler need not compute. With REPEAT on both axes
+/// Channels the vector sampler need not compute. With REPEAT on both axes
 /// no lane reads the border colour, and then a format that stores alpha
 /// 255 (RGB, L: see `Format::convert`) has alpha exactly `1` everywhere
 /// (the filters' weighted means of equal values are that value), and one
@@ -439,46 +439,62 @@ impl<'t> Sampler<'t> {
     }
 }
 
-/// The largest |s| or |t| the 8-lane sampler takes: within it every floor,
+/// The largest |s| or |t| the vector sampler takes: within it every floor,
 /// integer conversion and parity is exact in f32; lanes beyond it (or not
 /// finite) are sampled by the scalar code.
 const LANES_LIMIT: f32 = 4_194_304.0;
 
 impl Sampler<'_> {
-    /// [`Sampler::sample`] for the eight pixels of a 4x2 block (two quads,
-    /// see [`crate::lanes`]), quad `k` at level of detail `lambda[k]`; only
-    /// the lanes in `active` matter. Returns red, green, blue, alpha.
-    /// Bit-identical to the scalar code: the same arithmetic, lane by lane.
-    pub(crate) fn sample8(&self, s: F, t: F, lambda: [f32; 2], active: u8) -> [F; 4] {
+    /// [`Sampler::sample`] for the pixels of a block (see [`crate::lanes`]),
+    /// quad `k` at level of detail `lambda[k]`; only the lanes in `active`
+    /// matter. Returns red, green, blue, alpha. Bit-identical to the scalar
+    /// code: the same arithmetic, lane by lane.
+    pub(crate) fn sample_lanes(&self, s: F, t: F, lambda: [f32; QUADS], active: Mask) -> [F; 4] {
         let limit = F::splat(LANES_LIMIT);
-        let wild = !(s.abs().simd_lt(limit) & t.abs().simd_lt(limit)).to_bitmask() as u8;
+        let wild = !(s.abs().simd_lt(limit) & t.abs().simd_lt(limit)).to_bitmask() as Mask;
         if wild & active != 0 {
-            return self.sample8_scalar(s, t, lambda, active);
+            return self.sample_lanes_scalar(s, t, lambda, active);
         }
         let choice = lambda.map(|l| self.levels_for(l));
         let kind = |c: LevelChoice| match c {
             LevelChoice::One(_, linear) => (false, linear),
             LevelChoice::Two(_, _, linear) => (true, linear),
         };
-        if kind(choice[0]) == kind(choice[1]) {
-            self.sample8_choice(s, t, choice)
-        } else {
-            // The quads filter differently (one magnified, one minified):
-            // each on its own, then the halves put together.
-            let a = self.sample8_choice(s, t, [choice[0]; 2]);
-            let b = self.sample8_choice(s, t, [choice[1]; 2]);
-            let right = crate::lanes::float_mask(I::new(crate::lanes::per_quad(0, -1)));
-            [0, 1, 2, 3].map(|c| right.select(b[c], a[c]))
+        let first = kind(choice[0]);
+        if choice.iter().all(|&c| kind(c) == first) {
+            return self.sample_choice(s, t, choice);
         }
+        // The quads filter differently (some magnified, some minified):
+        // each kind on its own, with the other quads reading as a quad of
+        // that kind does, then the lanes put together.
+        let mut out = [F::splat(0.0); 4];
+        let mut done = [false; QUADS];
+        for k in 0..QUADS {
+            if done[k] {
+                continue;
+            }
+            let this = kind(choice[k]);
+            let mine: [bool; QUADS] = std::array::from_fn(|j| kind(choice[j]) == this);
+            let these = std::array::from_fn(|j| if mine[j] { choice[j] } else { choice[k] });
+            let v = self.sample_choice(s, t, these);
+            let lanes = float_mask(I::new(per_quad(mine.map(|m| -i32::from(m)))));
+            for c in 0..4 {
+                out[c] = lanes.select(v[c], out[c]);
+            }
+            for j in 0..QUADS {
+                done[j] |= mine[j];
+            }
+        }
+        out
     }
 
-    /// The scalar sampler lane by lane, for lanes the 8-lane code cannot take.
-    fn sample8_scalar(&self, s: F, t: F, lambda: [f32; 2], active: u8) -> [F; 4] {
+    /// The scalar sampler lane by lane, for lanes the vector code cannot take.
+    fn sample_lanes_scalar(&self, s: F, t: F, lambda: [f32; QUADS], active: Mask) -> [F; 4] {
         let (s, t) = (s.to_array(), t.to_array());
-        let mut out = [[0.0f32; 8]; 4];
-        for l in 0..8 {
+        let mut out = [[0.0f32; LANES]; 4];
+        for l in 0..LANES {
             if active & (1 << l) != 0 {
-                let v = self.sample(s[l], t[l], lambda[crate::lanes::quad(l)]);
+                let v = self.sample(s[l], t[l], lambda[quad(l)]);
                 for c in 0..4 {
                     out[c][l] = v[c];
                 }
@@ -487,46 +503,52 @@ impl Sampler<'_> {
         out.map(F::new)
     }
 
-    /// Both quads read levels the same way (`choice`s of the same kind).
-    fn sample8_choice(&self, s: F, t: F, choice: [LevelChoice; 2]) -> [F; 4] {
-        match choice {
-            [LevelChoice::One(d0, linear), LevelChoice::One(d1, _)] => {
-                self.filter8([d0, d1], linear, s, t)
+    /// All quads read levels the same way (`choice`s of one kind).
+    fn sample_choice(&self, s: F, t: F, choice: [LevelChoice; QUADS]) -> [F; 4] {
+        match choice[0] {
+            LevelChoice::One(_, linear) => {
+                let d = choice.map(|c| match c {
+                    LevelChoice::One(d, _) => d,
+                    LevelChoice::Two(..) => unreachable!("choices of one kind"),
+                });
+                self.filter_lanes(d, linear, s, t)
             }
-            [
-                LevelChoice::Two(d0, f0, linear),
-                LevelChoice::Two(d1, f1, _),
-            ] => {
+            LevelChoice::Two(_, _, linear) => {
+                let (d, f) = (
+                    choice.map(|c| match c {
+                        LevelChoice::Two(d, _, _) => d,
+                        LevelChoice::One(..) => unreachable!("choices of one kind"),
+                    }),
+                    choice.map(|c| match c {
+                        LevelChoice::Two(_, f, _) => f,
+                        LevelChoice::One(..) => 0.0,
+                    }),
+                );
                 // eq. 3.21: t1 + (t2 − t1)·frac(λ), per quad.
-                let t1 = self.filter8([d0, d1], linear, s, t);
-                let t2 = self.filter8([d0 + 1, d1 + 1], linear, s, t);
-                let f = F::new(crate::lanes::per_quad(f0, f1));
+                let t1 = self.filter_lanes(d, linear, s, t);
+                let t2 = self.filter_lanes(d.map(|d| d + 1), linear, s, t);
+                let f = F::new(per_quad(f));
                 [0, 1, 2, 3].map(|c| t1[c] + (t2[c] - t1[c]) * f)
             }
-            _ => unreachable!("choices of one kind"),
         }
     }
 
     /// NEAREST or LINEAR within level `d[k]` for quad `k`.
-    fn filter8(&self, d: [usize; 2], linear: bool, s: F, t: F) -> [F; 4] {
-        let lv = d.map(|d| &self.levels[d]);
-        let fw = F::new(crate::lanes::per_quad(lv[0].fwidth, lv[1].fwidth));
-        let fh = F::new(crate::lanes::per_quad(lv[0].fheight, lv[1].fheight));
+    fn filter_lanes(&self, d: [usize; QUADS], linear: bool, s: F, t: F) -> [F; 4] {
+        let lv = Levels::new(d.map(|d| &self.levels[d]));
         if !linear {
             // eq. 3.19.
-            let i = nearest_index8(wrap8(s, fw, self.wrap_s));
-            let j = nearest_index8(wrap8(t, fh, self.wrap_t));
-            return self.fetch8(lv, i, j);
+            let i = nearest_index_lanes(wrap_lanes(s, lv.fwidth, self.wrap_s));
+            let j = nearest_index_lanes(wrap_lanes(t, lv.fheight, self.wrap_t));
+            return self.fetch_lanes(&lv, i, j);
         }
         // eq. 3.22–3.23.
-        let u = wrap8(s, fw, self.wrap_s).1 - F::splat(0.5);
-        let v = wrap8(t, fh, self.wrap_t).1 - F::splat(0.5);
+        let u = wrap_lanes(s, lv.fwidth, self.wrap_s).1 - F::splat(0.5);
+        let v = wrap_lanes(t, lv.fheight, self.wrap_t).1 - F::splat(0.5);
         let (fu, fv) = (u.floor(), v.floor());
         let (alpha, beta) = (u - fu, v - fv);
         let (mut i0, mut j0) = (fu.trunc_int(), fv.trunc_int());
         let (mut i1, mut j1) = (i0 + I::splat(1), j0 + I::splat(1));
-        let w = I::new(crate::lanes::per_quad(lv[0].width, lv[1].width));
-        let h = I::new(crate::lanes::per_quad(lv[0].height, lv[1].height));
         // REPEAT's rem_euclid: a wrapped coordinate is in [0, 1], so the
         // indices are in [−1, N] and one addition or subtraction wraps them.
         let wrap = |i: I, n: I| {
@@ -534,15 +556,15 @@ impl Sampler<'_> {
             i.simd_ge(n).select(i - n, i)
         };
         if self.wrap_s == Wrap::Repeat {
-            (i0, i1) = (wrap(i0, w), wrap(i1, w));
+            (i0, i1) = (wrap(i0, lv.width), wrap(i1, lv.width));
         }
         if self.wrap_t == Wrap::Repeat {
-            (j0, j1) = (wrap(j0, h), wrap(j1, h));
+            (j0, j1) = (wrap(j0, lv.height), wrap(j1, lv.height));
         }
-        let t00 = self.fetch8(lv, i0, j0);
-        let t10 = self.fetch8(lv, i1, j0);
-        let t01 = self.fetch8(lv, i0, j1);
-        let t11 = self.fetch8(lv, i1, j1);
+        let t00 = self.fetch_lanes(&lv, i0, j0);
+        let t10 = self.fetch_lanes(&lv, i1, j0);
+        let t01 = self.fetch_lanes(&lv, i0, j1);
+        let t11 = self.fetch_lanes(&lv, i1, j1);
         let lerp = |c: usize| {
             let bottom = t00[c] + (t10[c] - t00[c]) * alpha;
             let top = t01[c] + (t11[c] - t01[c]) * alpha;
@@ -562,97 +584,147 @@ impl Sampler<'_> {
         [r, g, b, a]
     }
 
-    /// Texels (i, j) of levels `lv` (quad k's lanes from `lv[k]`) as red,
+    /// Texels (i, j) of levels `lv` (quad k's lanes from its level) as red,
     /// green, blue, alpha; the border colour outside. With REPEAT on both
     /// axes the wrapped indices are always inside, and the channels that
     /// `self.channels` makes known are not unpacked.
     #[inline]
-    fn fetch8(&self, lv: [&Level<'_>; 2], i: I, j: I) -> [F; 4] {
-        let w = I::new(crate::lanes::per_quad(lv[0].width, lv[1].width));
+    fn fetch_lanes(&self, lv: &Levels<'_, '_>, i: I, j: I) -> [F; 4] {
         if self.wrap_s == Wrap::Repeat && self.wrap_t == Wrap::Repeat {
-            let words = gather8(lv, j * w + i);
-            let r = unpack8(words, 0);
+            let words = lv.gather(j * lv.width + i);
+            let r = unpack_lanes(words, 0);
             let [g, b] = if self.channels.grey {
                 [r; 2]
             } else {
-                [unpack8(words, 8), unpack8(words, 16)]
+                [unpack_lanes(words, 8), unpack_lanes(words, 16)]
             };
             let a = if self.channels.opaque {
                 F::splat(OPAQUE)
             } else {
-                unpack8(words, 24)
+                unpack_lanes(words, 24)
             };
             return [r, g, b, a];
         }
-        let h = I::new(crate::lanes::per_quad(lv[0].height, lv[1].height));
         let zero = I::splat(0);
-        let inside = !i.simd_lt(zero) & !j.simd_lt(zero) & i.simd_lt(w) & j.simd_lt(h);
-        let words = gather8(lv, inside.select(j * w + i, zero));
-        let texels = [0, 8, 16, 24].map(|shift| unpack8(words, shift));
-        let inside = crate::lanes::float_mask(inside);
+        let inside =
+            !i.simd_lt(zero) & !j.simd_lt(zero) & i.simd_lt(lv.width) & j.simd_lt(lv.height);
+        let words = lv.gather(inside.select(j * lv.width + i, zero));
+        let texels = [0, 8, 16, 24].map(|shift| unpack_lanes(words, shift));
+        let inside = float_mask(inside);
         let border = self.border.to_array();
         [0, 1, 2, 3].map(|c| inside.select(texels[c], F::splat(border[c])))
     }
 }
 
-/// Texel `index[l]` of `lv[quad(l)]` (see [`crate::lanes::quad`]) for each
-/// lane `l`, as little-endian RGBA words. Every index must be inside its
-/// level.
-#[inline]
-#[allow(unsafe_code)]
-fn gather8(lv: [&Level<'_>; 2], index: I) -> I {
-    // The callers' indices are inside (REPEAT's wrap, or the inside test);
-    // clamping them costs two instructions and makes the reads below safe
-    // whatever the lanes hold (those of pixels outside the triangle are
-    // not even finite, sometimes).
-    let last = |l: &Level<'_>| i32::try_from(l.texels.len() - 1).unwrap_or(i32::MAX);
-    let index = index
-        .max(I::splat(0))
-        .min(I::new(crate::lanes::per_quad(last(lv[0]), last(lv[1]))));
-    let lanes: [i32; 8] = index.to_array();
-    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
-    {
-        use std::arch::x86_64::{
-            __m256i, _mm256_i32gather_epi32, _mm256_mask_i32gather_epi32, _mm256_setzero_si256,
-        };
-        let (a, b) = (
-            lv[0].texels.as_ptr().cast::<i32>(),
-            lv[1].texels.as_ptr().cast::<i32>(),
-        );
-        let (left, right): ([i32; 8], [i32; 8]) =
-            (crate::lanes::per_quad(-1, 0), crate::lanes::per_quad(0, -1));
-        // SAFETY: AVX2 is enabled at compile time (the cfg above). Every
-        // lane's index was just clamped into the texels of its quad's level, which are `[u8; 4]`, so each 4-byte read at
-        // `base + 4·index` is in bounds (gathers need no alignment); the
-        // masked gathers read only the lanes whose mask is set, the left
-        // quad's from `a`, the right quad's from `b`. `[i32; 8]` and
-        // `__m256i` are the same 32 bytes.
-        let words: [i32; 8] = unsafe {
-            let index = std::mem::transmute::<[i32; 8], __m256i>(lanes);
-            let v = if std::ptr::eq(a, b) {
-                _mm256_i32gather_epi32::<4>(a, index)
-            } else {
-                let left = std::mem::transmute::<[i32; 8], __m256i>(left);
-                let right = std::mem::transmute::<[i32; 8], __m256i>(right);
-                let v = _mm256_mask_i32gather_epi32::<4>(_mm256_setzero_si256(), a, index, left);
-                _mm256_mask_i32gather_epi32::<4>(v, b, index, right)
+/// The levels a block's quads read, one per quad, with their sizes in
+/// lanes.
+struct Levels<'a, 't> {
+    quads: [&'a Level<'t>; QUADS],
+    width: I,
+    height: I,
+    fwidth: F,
+    fheight: F,
+    /// The last texel index of each lane's level.
+    last: I,
+    /// Whether every quad reads the same level.
+    one: bool,
+}
+
+impl<'a, 't> Levels<'a, 't> {
+    #[inline]
+    fn new(quads: [&'a Level<'t>; QUADS]) -> Self {
+        let one = quads.iter().all(|l| std::ptr::eq(*l, quads[0]));
+        let last = |l: &Level<'_>| i32::try_from(l.texels.len() - 1).unwrap_or(i32::MAX);
+        if one {
+            let l = quads[0];
+            return Levels {
+                quads,
+                width: I::splat(l.width),
+                height: I::splat(l.height),
+                fwidth: F::splat(l.fwidth),
+                fheight: F::splat(l.fheight),
+                last: I::splat(last(l)),
+                one,
             };
-            std::mem::transmute::<__m256i, [i32; 8]>(v)
-        };
+        }
+        Levels {
+            quads,
+            width: I::new(per_quad(quads.map(|l| l.width))),
+            height: I::new(per_quad(quads.map(|l| l.height))),
+            fwidth: F::new(per_quad(quads.map(|l| l.fwidth))),
+            fheight: F::new(per_quad(quads.map(|l| l.fheight))),
+            last: I::new(per_quad(quads.map(last))),
+            one,
+        }
+    }
+
+    /// Texel `index[l]` of lane `l`'s level, as little-endian RGBA words.
+    /// The callers' indices are inside (REPEAT's wrap, or the inside
+    /// test); they are clamped all the same, which costs two instructions
+    /// and makes the reads safe whatever the lanes hold (those of pixels
+    /// outside the triangle are not even finite, sometimes).
+    #[inline]
+    fn gather(&self, index: I) -> I {
+        let index: [i32; LANES] = index.max(I::splat(0)).min(self.last).to_array();
+        let mut words = [0i32; LANES];
+        for (half, out) in index.chunks_exact(8).zip(words.chunks_exact_mut(8)) {
+            let half: &[i32; 8] = half.try_into().expect("eight lanes");
+            let out: &mut [i32; 8] = out.try_into().expect("eight lanes");
+            *out = self.gather8(half);
+        }
         I::new(words)
     }
-    #[cfg(not(all(target_arch = "x86_64", target_feature = "avx2")))]
-    {
-        I::new(std::array::from_fn(|l| {
-            i32::from_le_bytes(lv[crate::lanes::quad(l)].texels[lanes[l] as usize])
-        }))
+
+    /// [`Levels::gather`] for eight lanes of a block's row (`lanes[k]` is
+    /// lane `k` or `k + 8`, of the same quad either way).
+    #[allow(unsafe_code)]
+    #[inline]
+    fn gather8(&self, lanes: &[i32; 8]) -> [i32; 8] {
+        #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+        {
+            use std::arch::x86_64::{
+                __m256i, _mm256_i32gather_epi32, _mm256_mask_i32gather_epi32, _mm256_setzero_si256,
+            };
+            // SAFETY: AVX2 is enabled at compile time (the cfg above). Every
+            // lane's index was clamped into the texels of its quad's level,
+            // which are `[u8; 4]`, so each 4-byte read at `base + 4·index`
+            // is in bounds (gathers need no alignment); a masked gather
+            // reads only the lanes whose mask is set, each from the level of
+            // its quad. `[i32; 8]` and `__m256i` are the same 32 bytes.
+            unsafe {
+                let index = std::mem::transmute::<[i32; 8], __m256i>(*lanes);
+                let v = if self.one {
+                    _mm256_i32gather_epi32::<4>(self.quads[0].texels.as_ptr().cast(), index)
+                } else {
+                    let mut v = _mm256_setzero_si256();
+                    for (k, level) in self.quads.iter().enumerate() {
+                        let mask: [i32; 8] = std::array::from_fn(|l| -i32::from(quad(l) == k));
+                        let mask = std::mem::transmute::<[i32; 8], __m256i>(mask);
+                        v = _mm256_mask_i32gather_epi32::<4>(
+                            v,
+                            level.texels.as_ptr().cast(),
+                            index,
+                            mask,
+                        );
+                    }
+                    v
+                };
+                std::mem::transmute::<__m256i, [i32; 8]>(v)
+            }
+        }
+        #[cfg(not(all(target_arch = "x86_64", target_feature = "avx2")))]
+        {
+            std::array::from_fn(|l| {
+                i32::from_le_bytes(self.quads[quad(l)].texels[lanes[l] as usize])
+            })
+        }
     }
 }
 
 /// The channel at bit `shift` of RGBA words, in [0, 1]: `texel_to_vec4`
 /// lane by lane.
 #[inline]
-fn unpack8(words: I, shift: u32) -> F {
+fn unpack_lanes(words: I, shift: u32) -> F {
     ((words >> shift) & I::splat(0xff)).round_float() * F::splat(INV_255)
 }
 
@@ -661,7 +733,7 @@ const OPAQUE: f32 = 255.0 * INV_255;
 
 /// [`wrap_coord`] lane by lane, for finite lanes: `(s', u)`.
 #[inline]
-fn wrap8(s: F, n: F, mode: Wrap) -> (F, F) {
+fn wrap_lanes(s: F, n: F, mode: Wrap) -> (F, F) {
     use crate::lanes::clamp;
     let (zero, one, half) = (F::splat(0.0), F::splat(1.0), F::splat(0.5));
     let to_edge = |s: F| {
@@ -685,7 +757,7 @@ fn wrap8(s: F, n: F, mode: Wrap) -> (F, F) {
 
 /// [`nearest_index`] lane by lane.
 #[inline]
-fn nearest_index8((s, u): (F, F)) -> I {
+fn nearest_index_lanes((s, u): (F, F)) -> I {
     let last = crate::lanes::float_mask(I::splat(-1));
     let at_one = s.simd_eq(F::splat(1.0)) & last;
     let at_one: I = wide::bytemuck::cast(at_one);
@@ -902,7 +974,7 @@ mod tests {
 
     /// A texture of `w`x`h` texels of pseudo-random colours, with a box
     /// mip chain.
-    fn noise_texture(w: u32, h: u32, seed: u32) -> Texture {
+    fn noise_texture_as(format: Format, w: u32, h: u32, seed: u32) -> Texture {
         let mut x = seed.wrapping_mul(2654435761).wrapping_add(1);
         let texels = (0..w * h)
             .map(|_| {
@@ -912,7 +984,7 @@ mod tests {
                 x.to_le_bytes()
             })
             .collect();
-        Texture::new(Format::Rgba, TexImage::new(w, h, texels).unwrap()).with_box_mipmaps()
+        Texture::new(format, TexImage::new(w, h, texels).unwrap()).with_box_mipmaps()
     }
 
     /// A coordinate: ordinary, near texel edges, large, or not finite.
@@ -926,39 +998,44 @@ mod tests {
     }
 
     proptest! {
-        /// The 8-lane sampler returns, bit for bit, what the scalar sampler
-        /// does for every lane it is asked for, under every wrap mode and
-        /// filter, at magnification and minification, with two quads
-        /// filtering alike or differently.
+        /// The vector sampler returns, bit for bit, what the scalar sampler
+        /// does for every lane it is asked for, under every wrap mode,
+        /// filter and format, at magnification and minification, with the
+        /// quads filtering alike or differently.
         #[test]
-        fn eight_lanes_sample_exactly_as_one(
+        fn lanes_sample_exactly_as_one(
             (w, h) in (1u32..11, 1u32..11),
             seed in any::<u32>(),
+            format in prop::sample::select(vec![Format::Rgba, Format::Rgb, Format::Luminance,
+                Format::LuminanceAlpha, Format::Intensity, Format::Alpha]),
             wrap_s in prop::sample::select(Wrap::ALL.to_vec()),
             wrap_t in prop::sample::select(Wrap::ALL.to_vec()),
             mag in prop::sample::select(MagFilter::ALL.to_vec()),
             min in prop::sample::select(MinFilter::ALL.to_vec()),
-            s in prop::array::uniform8(coordinate()),
-            t in prop::array::uniform8(coordinate()),
-            lambda in prop::array::uniform2(prop_oneof![-2.0f32..6.0, Just(0.5), Just(0.0), Just(f32::NAN)]),
-            active in 1u8..=255,
+            s in prop::collection::vec(coordinate(), LANES),
+            t in prop::collection::vec(coordinate(), LANES),
+            lambda in prop::collection::vec(prop_oneof![-2.0f32..6.0, Just(0.5), Just(0.0), Just(f32::NAN)], QUADS),
+            active in 1..=Mask::MAX,
         ) {
-            let tex = noise_texture(w, h, seed);
+            let tex = noise_texture_as(format, w, h, seed);
             let p = SamplerParams {
                 wrap_s, wrap_t, mag_filter: mag, min_filter: min,
                 border_color: [0.25, 0.5, 0.75, 1.0],
                 ..SamplerParams::default()
             };
             let smp = Sampler::new(&tex, &p, 0.0).unwrap();
-            let got = smp.sample8(F::new(s), F::new(t), lambda, active).map(|c| c.to_array());
-            for l in 0..8 {
+            let (s, t): ([f32; LANES], [f32; LANES]) =
+                (s.try_into().unwrap(), t.try_into().unwrap());
+            let lambda: [f32; QUADS] = lambda.try_into().unwrap();
+            let got = smp.sample_lanes(F::new(s), F::new(t), lambda, active).map(|c| c.to_array());
+            for l in 0..LANES {
                 if active & (1 << l) == 0 {
                     continue;
                 }
-                let want = smp.sample(s[l], t[l], lambda[crate::lanes::quad(l)]).to_array();
+                let want = smp.sample(s[l], t[l], lambda[quad(l)]).to_array();
                 for c in 0..4 {
                     prop_assert_eq!(got[c][l].to_bits(), want[c].to_bits(),
-                        "lane {} channel {}: s {} t {} λ {}", l, c, s[l], t[l], lambda[crate::lanes::quad(l)]);
+                        "lane {} channel {}: s {} t {} λ {}", l, c, s[l], t[l], lambda[quad(l)]);
                 }
             }
         }
