@@ -555,11 +555,23 @@ impl Sampler<'_> {
             let i = i.simd_lt(I::splat(0)).select(i + n, i);
             i.simd_ge(n).select(i - n, i)
         };
+        // For a power-of-two size N that is `i & (N − 1)`, one instruction.
+        let pow2 = |n: fn(&Level<'_>) -> i32| lv.quads.iter().all(|l| n(l).count_ones() == 1);
         if self.wrap_s == Wrap::Repeat {
-            (i0, i1) = (wrap(i0, lv.width), wrap(i1, lv.width));
+            (i0, i1) = if pow2(|l| l.width) {
+                let m = lv.width - I::splat(1);
+                (i0 & m, i1 & m)
+            } else {
+                (wrap(i0, lv.width), wrap(i1, lv.width))
+            };
         }
         if self.wrap_t == Wrap::Repeat {
-            (j0, j1) = (wrap(j0, lv.height), wrap(j1, lv.height));
+            (j0, j1) = if pow2(|l| l.height) {
+                let m = lv.height - I::splat(1);
+                (j0 & m, j1 & m)
+            } else {
+                (wrap(j0, lv.height), wrap(j1, lv.height))
+            };
         }
         let t00 = self.fetch_lanes(&lv, i0, j0);
         let t10 = self.fetch_lanes(&lv, i1, j0);
