@@ -85,15 +85,29 @@ pub(crate) enum Clipped {
 }
 
 /// Clips triangle `tri`, whose vertices carry `nvar` varyings.
+///
+/// The outcode test, which settles almost every triangle, is inlined into
+/// the caller; only triangles that straddle a plane call out to the
+/// clipper proper.
+#[inline(always)]
 pub(crate) fn clip_triangle(tri: [&ClipVertex; 3], nvar: usize) -> Clipped {
-    let codes = tri.map(|v| outcode(v.clip));
+    let codes = [
+        outcode(tri[0].clip),
+        outcode(tri[1].clip),
+        outcode(tri[2].clip),
+    ];
     if codes[0] | codes[1] | codes[2] == 0 {
         return Clipped::Inside;
     }
     if codes[0] & codes[1] & codes[2] != 0 {
         return Clipped::Outside;
     }
-    let crossed = codes[0] | codes[1] | codes[2];
+    clip_straddling(tri, codes[0] | codes[1] | codes[2], nvar)
+}
+
+/// Clips a triangle that straddles the planes in the bit set `crossed`.
+#[inline(never)]
+fn clip_straddling(tri: [&ClipVertex; 3], crossed: u8, nvar: usize) -> Clipped {
     let mut poly = Polygon::empty(tri[0]);
     for v in tri {
         poly.push(*v);

@@ -419,7 +419,7 @@ fn process_vertices(frame: &Frame, processed: &mut Vec<ClipVertex>) {
                     .iter_mut()
                     .zip(&frame.vertices[lo..hi])
                 {
-                    *o = stage.run(v);
+                    stage.run_into(v, o);
                 }
             }
         });
@@ -461,19 +461,27 @@ fn set_up(
             let vertices = &processed[draw.vertices.clone()];
             for k in job.triangles.clone() {
                 let ([a, b, c], provoking) = vertex::triangle_at(draw.primitive, k);
-                let mut tri = [vertices[a], vertices[b], vertices[c]];
-                if tri.iter().any(|v| !v.clip.is_finite()) {
+                let corners = [&vertices[a], &vertices[b], &vertices[c]];
+                if corners.iter().any(|v| !v.clip.is_finite()) {
                     continue;
                 }
-                if flat {
-                    // Flat shading: the provoking vertex's colours everywhere
-                    // (clipping then interpolates equal values, keeping them).
-                    let colors = vertices[provoking].var;
-                    for v in &mut tri {
-                        layout.copy_colors(&colors, &mut v.var);
+                // The vertices are read where they are (a copy is 200 bytes
+                // each), except under flat shading, which gives the three
+                // copies the provoking vertex's colours (clipping then
+                // interpolates equal values, keeping them).
+                let flat_copies;
+                let tri = if flat {
+                    let colors = &vertices[provoking].var;
+                    let mut copies = corners.map(|v| *v);
+                    for v in &mut copies {
+                        layout.copy_colors(colors, &mut v.var);
                     }
-                }
-                let clipped = clip::clip_triangle([&tri[0], &tri[1], &tri[2]], layout.total);
+                    flat_copies = copies;
+                    [&flat_copies[0], &flat_copies[1], &flat_copies[2]]
+                } else {
+                    corners
+                };
+                let clipped = clip::clip_triangle(tri, layout.total);
                 let SetupOut { triangles, planes } = &mut *out;
                 setup.clipped(job.draw as u32, tri, clipped, planes, |t| triangles.push(t));
             }

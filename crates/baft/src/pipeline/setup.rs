@@ -17,6 +17,8 @@
 //! linear in screen space as it is (GL 1.5 §3.5.1) and gets its own plane,
 //! with the polygon offset folded into its constant.
 
+use glam::Vec4;
+
 use super::clip::Clipped;
 use super::state::{CullFace, DrawState, FrontFace};
 use super::target::MAX_TARGET_SIZE;
@@ -95,6 +97,12 @@ pub(crate) struct Setup<'s> {
     /// Pixel rectangle writes may touch: the target ∩ the scissor box.
     clip_rect: [i32; 4],
     flat: bool,
+    /// The viewport transformation (GL 1.5 §2.11.1): NDC x, y to window
+    /// coordinates by `centre + ndc · half`, z by `zo + ndc · zs`.
+    half: (f32, f32),
+    centre: (f32, f32),
+    zs: f32,
+    zo: f32,
 }
 
 impl<'s> Setup<'s> {
@@ -114,25 +122,7 @@ impl<'s> Setup<'s> {
                 rect[3].min(clamp(top + sh, height)),
             ];
         }
-        Setup {
-            state,
-            layout,
-            target_height: height as f32,
-            clip_rect: rect,
-            flat: state.shade_model == super::state::ShadeModel::Flat,
-        }
-    }
-
-    /// Sets up triangle `v` (already inside the view volume), appending its
-    /// varying planes to `planes`. `None` if it is culled, degenerate or
-    /// covers no pixel of the target.
-    pub fn triangle(
-        &self,
-        draw: u32,
-        mut v: [ClipVertex; 3],
-        planes: &mut Vec<Plane>,
-    ) -> Option<Triangle> {
-        let vp = &self.state.viewport;
+        let vp = &state.viewport;
         // GL clamps the viewport's size to MAX_VIEWPORT_DIMS (§2.11.1) and the
         // depth range to [0, 1] (§2.11.1).
         let (w, h) = (
@@ -143,7 +133,35 @@ impl<'s> Setup<'s> {
         let (cx, cy) = (vp.x as f32 + half_w, vp.y as f32 + half_h);
         let (near, far) = (vp.near.clamp(0.0, 1.0), vp.far.clamp(0.0, 1.0));
         let (zs, zo) = ((far - near) * 0.5, (far + near) * 0.5);
-        let screen = v.map(|cv| {
+        Setup {
+            state,
+            layout,
+            target_height: height as f32,
+            clip_rect: rect,
+            flat: state.shade_model == super::state::ShadeModel::Flat,
+            half: (half_w, half_h),
+            centre: (cx, cy),
+            zs,
+            zo,
+        }
+    }
+
+    /// Sets up triangle `v` (already inside the view volume), appending its
+    /// varying planes to `planes`. `None` if it is culled, degenerate or
+    /// covers no pixel of the target.
+    ///
+    /// The vertices are borrowed, not copied: a vertex carries room for
+    /// every varying a draw may have, most of which this draw leaves unused.
+    fn triangle(
+        &self,
+        draw: u32,
+        v: [&ClipVertex; 3],
+        planes: &mut Vec<Plane>,
+    ) -> Option<Triangle> {
+        let (half_w, half_h) = self.half;
+        let (cx, cy) = self.centre;
+        let (zs, zo) = (self.zs, self.zo);
+        let screen = map3(v, |cv| {
             let inv_w = 1.0 / cv.clip.w;
             let ndc = cv.clip.truncate() * inv_w;
             Screen {
@@ -171,17 +189,17 @@ impl<'s> Setup<'s> {
             Some(CullFace::Back) if !front_facing => return None,
             _ => {}
         }
-        if let (Some(back), false) = (self.layout.back, front_facing) {
-            // Only the colours change sides (GL 1.5 §2.14.1): the back primary,
-            // and the back secondary where the layout has a secondary slot.
-            let n = self.layout.colors();
-            for cv in &mut v {
-                cv.var.copy_within(back..back + n, COLOR);
-            }
-        }
+        // Only the colours change sides (GL 1.5 §2.14.1): a back-facing
+        // triangle takes its first `swapped` varyings, the primary colour
+        // and the secondary where the layout has a secondary slot, from the
+        // back colours.
+        let (back, swapped) = match (self.layout.back, front_facing) {
+            (Some(back), false) => (back, self.layout.colors()),
+            _ => (COLOR, 0),
+        };
 
         // Fixed-point positions and edge functions.
-        let fixed = screen.each_ref().map(|s| {
+        let fixed = map3(screen.each_ref(), |s| {
             (
                 (s.x * SUBPIXEL).round() as i64,
                 (s.y * SUBPIXEL).round() as i64,
@@ -196,8 +214,8 @@ impl<'s> Setup<'s> {
         if det < 0 {
             order.swap(1, 2);
         }
-        let p = order.map(|k| fixed[k]);
-        let edges = [(0, 1), (1, 2), (2, 0)].map(|(i, j)| edge(p[i], p[j]));
+        let p = map3(order, |k| fixed[k]);
+        let edges = map3([(0, 1), (1, 2), (2, 0)], |(i, j)| edge(p[i], p[j]));
 
         let lo_x = p.iter().map(|q| q.0).min().expect("three vertices");
         let hi_x = p.iter().map(|q| q.0).max().expect("three vertices");
@@ -245,19 +263,44 @@ impl<'s> Setup<'s> {
 
         let flat = if self.flat { self.layout.colors() } else { 0 };
         let at = planes.len() as u32;
-        for k in 0..self.layout.interpolated {
-            let val = v.each_ref().map(|cv| cv.var[k]);
-            planes.push(if k < flat {
-                Plane {
-                    a: val[0],
-                    dx: 0.0,
-                    dy: 0.0,
-                }
-            } else {
-                let w = screen.each_ref().map(|s| s.inv_w);
-                plane(val[0] * w[0], val[1] * w[1], val[2] * w[2])
-            });
+        let w = map3(screen.each_ref(), |s| s.inv_w);
+        // Varying k of each vertex, from the back colours where swapped.
+        let var = |k: usize| {
+            let k = if k < swapped { back + k } else { k };
+            map3(v, |cv| cv.var[k])
+        };
+        let n = self.layout.interpolated;
+        planes.reserve(n);
+        // Flat varyings (colours, which come first) are constant.
+        planes.extend((0..flat.min(n)).map(|k| Plane {
+            a: var(k)[0],
+            dx: 0.0,
+            dy: 0.0,
+        }));
+        let mut k = flat.min(n);
+        // The others four at a time, varyings k..k + 4 in the lanes: the
+        // same operations as `plane`, lane by lane, so the same values as
+        // one at a time. Groups start at multiples of 4, as the swapped
+        // colours end at one, so each group is swapped whole or not at all.
+        while k + 4 <= n {
+            debug_assert!(k + 4 <= swapped || k >= swapped);
+            let from = if k < swapped { back + k } else { k };
+            let group = |i: usize| Vec4::from_slice(&v[i].var[from..from + 4]) * w[i];
+            let v0 = group(0);
+            let (e1, e2) = (group(1) - v0, group(2) - v0);
+            let dx = (e1 * d2.1 - e2 * d1.1) * inv;
+            let dy = (e2 * d1.0 - e1 * d2.0) * inv;
+            planes.extend((0..4).map(|j| Plane {
+                a: v0[j],
+                dx: dx[j],
+                dy: dy[j],
+            }));
+            k += 4;
         }
+        planes.extend((k..n).map(|k| {
+            let val = var(k);
+            plane(val[0] * w[0], val[1] * w[1], val[2] * w[2])
+        }));
         Some(Triangle {
             draw,
             edges,
@@ -273,15 +316,19 @@ impl<'s> Setup<'s> {
 
     /// Sets up every triangle of a clipped result, fanning polygons from
     /// their first vertex.
+    ///
+    /// Inlined into the caller so that neither the triangle nor the clipped
+    /// result (room for nine vertices) is copied on the way in.
+    #[inline(always)]
     pub fn clipped(
         &self,
         draw: u32,
-        tri: [ClipVertex; 3],
+        tri: [&ClipVertex; 3],
         clipped: Clipped,
         planes: &mut Vec<Plane>,
         mut emit: impl FnMut(Triangle),
     ) {
-        match clipped {
+        match &clipped {
             Clipped::Outside => {}
             Clipped::Inside => {
                 if let Some(t) = self.triangle(draw, tri, planes) {
@@ -291,13 +338,20 @@ impl<'s> Setup<'s> {
             Clipped::Polygon(poly) => {
                 let vs = poly.vertices();
                 for i in 1..vs.len() - 1 {
-                    if let Some(t) = self.triangle(draw, [vs[0], vs[i], vs[i + 1]], planes) {
+                    if let Some(t) = self.triangle(draw, [&vs[0], &vs[i], &vs[i + 1]], planes) {
                         emit(t);
                     }
                 }
             }
         }
     }
+}
+
+/// `[f(a), f(b), f(c)]`: `array::map` for the three vertices of a triangle,
+/// written out so that it always inlines.
+#[inline(always)]
+fn map3<T, U>([a, b, c]: [T; 3], mut f: impl FnMut(T) -> U) -> [U; 3] {
+    [f(a), f(b), f(c)]
 }
 
 /// The smallest difference a 24-bit depth buffer resolves, `r` of §3.5.5.

@@ -126,9 +126,10 @@ impl Target {
     /// The colour buffer as 8-bit RGB into `out` (replacing its contents,
     /// reusing its memory), top row first.
     pub fn write_rgb8(&self, out: &mut Vec<u8>) {
-        out.clear();
-        out.reserve(self.color.len() * 3);
-        out.extend(self.color.iter().flat_map(|p| [p[0], p[1], p[2]]));
+        out.resize(self.color.len() * 3, 0);
+        for (rgb, p) in out.chunks_exact_mut(3).zip(&self.color) {
+            rgb.copy_from_slice(&p[..3]);
+        }
     }
 }
 

@@ -10,7 +10,7 @@
 use glam::{Mat3, Mat4, Vec3, Vec4};
 
 use super::state::{DrawState, MAX_TEXTURE_UNITS, Primitive, ShadeModel, TexGen, TexGenMode};
-use crate::light::Shade;
+use crate::light::Prepared;
 use crate::transform::normal_matrix;
 
 /// One vertex as `glVertex` gives it, with the current normal, colour and
@@ -165,76 +165,184 @@ impl ClipVertex {
     };
 }
 
-/// The vertex stage prepared for one draw: matrices multiplied once.
+/// The vertex stage prepared for one draw: matrices multiplied once, and
+/// the lighting equation's per-draw constants (light directions, half
+/// vectors, material × light colours) computed once.
 pub(crate) struct VertexStage<'s> {
     state: &'s DrawState,
     pub layout: Layout,
     mvp: Mat4,
     normals: Mat3,
+    /// Lighting per vertex (Gouraud or flat): the front material's
+    /// equation, and the back material's for two-sided lighting.
+    front: Option<Prepared<'s>>,
+    back: Option<Prepared<'s>>,
+    /// For a layout of colours and texture coordinates only, whether it
+    /// has a secondary colour and how many units (see [`Self::run`]).
+    packed: Option<(bool, usize)>,
 }
 
 impl<'s> VertexStage<'s> {
     pub fn new(state: &'s DrawState) -> Self {
+        let layout = Layout::new(state);
+        let per_vertex = state
+            .lighting
+            .as_ref()
+            .filter(|_| state.shade_model != ShadeModel::PerPixel);
+        let packed =
+            (layout.normal_eye.is_none() && layout.shadow_count == 0 && layout.back.is_none())
+                .then_some((layout.secondary.is_some(), layout.units));
         VertexStage {
             state,
-            layout: Layout::new(state),
+            layout,
             mvp: state.projection * state.modelview,
             normals: normal_matrix(&state.modelview),
+            front: per_vertex.map(|l| Prepared::new(l, &l.front)),
+            back: per_vertex
+                .filter(|_| layout.back.is_some())
+                .map(|l| Prepared::new(l, &l.back)),
+            packed,
         }
     }
 
-    pub fn run(&self, v: &Vertex) -> ClipVertex {
+    /// The vertex stage for one vertex, into `out`: its clip coordinates
+    /// and the layout's `total` varyings (the rest of `out.var` is left as
+    /// it was: no later stage reads beyond `total`).
+    ///
+    /// Most draws' varyings are colours and texture coordinates only,
+    /// packed in that order; the common such layouts (no texture or one,
+    /// with or without a secondary colour) take [`Self::run_packed`],
+    /// specialised so that every varying's offset is a constant. The
+    /// result then lives in registers and is stored straight into the
+    /// caller's slot, where placing varyings at offsets known only at run
+    /// time assembles it on the stack first and copies it, a round trip
+    /// the store-forwarding hardware cannot shortcut. Both paths compute
+    /// every value with the same operations, and the packed path writes
+    /// only what the layout uses, not all of a 200-byte vertex.
+    #[inline(always)]
+    pub fn run_into(&self, v: &Vertex, out: &mut ClipVertex) {
+        match self.packed {
+            Some((false, 0)) => self.run_packed::<false, 0>(v, out),
+            Some((false, 1)) => self.run_packed::<false, 1>(v, out),
+            Some((true, 1)) => self.run_packed::<true, 1>(v, out),
+            _ => *out = self.run_general(v),
+        }
+    }
+
+    /// A vertex of a layout with only the primary colour, the secondary
+    /// colour if `SECONDARY`, and `UNITS` texture units, in that order.
+    #[inline(always)]
+    fn run_packed<const SECONDARY: bool, const UNITS: usize>(
+        &self,
+        v: &Vertex,
+        out: &mut ClipVertex,
+    ) {
+        debug_assert_eq!(self.layout.secondary.is_some(), SECONDARY);
+        debug_assert_eq!(self.layout.units, UNITS);
+        debug_assert_eq!(
+            self.layout.total,
+            COLOR + 4 * (1 + usize::from(SECONDARY) + UNITS)
+        );
+        let (eye, n) = self.eye_and_normal(v);
+        out.clip = self.mvp * v.position;
+        let var = &mut out.var;
+        // Element by element, at constant indices.
+        let mut put = |at: usize, value: Vec4| {
+            var[at] = value.x;
+            var[at + 1] = value.y;
+            var[at + 2] = value.z;
+            var[at + 3] = value.w;
+        };
+        let (primary, secondary) = self.front_colors(v, eye, n);
+        put(COLOR, primary);
+        if SECONDARY {
+            put(COLOR + 4, secondary);
+        }
+        for k in 0..UNITS {
+            let at = COLOR + 4 * (1 + usize::from(SECONDARY) + k);
+            debug_assert_eq!(self.layout.tex[k], at);
+            put(at, self.texcoords(k, v, eye, n));
+        }
+    }
+
+    /// A vertex of any layout, each varying put where the layout says.
+    #[inline]
+    fn run_general(&self, v: &Vertex) -> ClipVertex {
         let s = self.state;
         let layout = &self.layout;
         let mut var = [0.0; MAX_VARYINGS];
         let mut put = |at: usize, value: Vec4, n: usize| {
             var[at..at + n].copy_from_slice(&value.to_array()[..n]);
         };
-        // Eye coordinates and the eye-space normal, for lighting and texgen.
-        let eye = s.modelview * v.position;
-        let normal = || {
-            let n = self.normals * v.normal;
-            if s.normalize {
-                n.normalize_or_zero()
-            } else {
-                n
-            }
-        };
-        let n = normal();
+        let (eye, n) = self.eye_and_normal(v);
         if let Some(at) = layout.normal_eye {
             put(at, n.extend(0.0), 3);
             put(at + 3, (eye.truncate() / eye.w).extend(0.0), 3);
         }
-        match &s.lighting {
-            None => put(COLOR, v.color.clamp(Vec4::ZERO, Vec4::ONE), 4),
-            Some(lighting) if s.shade_model == ShadeModel::PerPixel => {
-                put(COLOR, lighting.front.diffuse, 4);
-            }
-            Some(lighting) => {
-                let front = lighting.shade(eye, n, &lighting.front);
-                put_shade(&mut put, layout, COLOR, layout.secondary, front);
-                if let Some(at) = layout.back {
-                    let back = lighting.shade(eye, -n, &lighting.back);
-                    put_shade(&mut put, layout, at, Some(at + 4), back);
-                }
+        let (primary, secondary) = self.front_colors(v, eye, n);
+        put(COLOR, primary, 4);
+        if let Some(at) = layout.secondary {
+            put(at, secondary, 4);
+        }
+        if let (Some(at), Some(back)) = (layout.back, &self.back) {
+            let back = back.shade(eye, -n);
+            put(at, back.primary, 4);
+            if layout.secondary.is_some() {
+                put(at + 4, back.secondary, 4);
             }
         }
         for (k, test) in s.shadows.iter().enumerate().take(layout.shadow_count) {
             put(layout.shadows + 4 * k, test.matrix * eye, 4);
         }
-        for (k, unit) in s.textures.iter().enumerate().take(layout.units) {
-            let tc = generate(&unit.texgen, v.texcoords[k], v.position, eye, n, false);
-            // With texgen finished per fragment, the matrix is applied there.
-            let tc = if unit.texgen.fragment_modes() {
-                tc
-            } else {
-                unit.matrix * tc
-            };
-            put(layout.tex[k], tc, 4);
+        for k in 0..layout.units {
+            put(layout.tex[k], self.texcoords(k, v, eye, n), 4);
         }
         ClipVertex {
             clip: self.mvp * v.position,
             var,
+        }
+    }
+
+    /// Eye coordinates and the eye-space normal, for lighting and texgen.
+    #[inline(always)]
+    fn eye_and_normal(&self, v: &Vertex) -> (Vec4, Vec3) {
+        let n = self.normals * v.normal;
+        let n = if self.state.normalize {
+            n.normalize_or_zero()
+        } else {
+            n
+        };
+        (self.state.modelview * v.position, n)
+    }
+
+    /// The primary and secondary colours of the front face: the vertex's
+    /// own colour without lighting, the lighting equation with it (the
+    /// secondary colour is zero unless the light model separates it).
+    /// Lighting per pixel leaves the diffuse colour as the fragment's
+    /// base colour and lights each fragment.
+    #[inline(always)]
+    fn front_colors(&self, v: &Vertex, eye: Vec4, n: Vec3) -> (Vec4, Vec4) {
+        match (&self.state.lighting, &self.front) {
+            (None, _) => (v.color.clamp(Vec4::ZERO, Vec4::ONE), Vec4::ZERO),
+            (Some(_), Some(front)) => {
+                let shade = front.shade(eye, n);
+                (shade.primary, shade.secondary)
+            }
+            (Some(lighting), None) => (lighting.front.diffuse, Vec4::ZERO),
+        }
+    }
+
+    /// Texture unit `k`'s coordinates: generated (GL 1.5 §2.11.4) or the
+    /// vertex's own, through the texture matrix.
+    #[inline(always)]
+    fn texcoords(&self, k: usize, v: &Vertex, eye: Vec4, n: Vec3) -> Vec4 {
+        let unit = &self.state.textures[k];
+        let tc = generate(&unit.texgen, v.texcoords[k], v.position, eye, n, false);
+        // With texgen finished per fragment, the matrix is applied there.
+        if unit.texgen.fragment_modes() {
+            tc
+        } else {
+            unit.matrix * tc
         }
     }
 }
@@ -277,19 +385,6 @@ pub(crate) fn generate(
         };
     }
     Vec4::from_array(out)
-}
-
-fn put_shade(
-    put: &mut impl FnMut(usize, Vec4, usize),
-    layout: &Layout,
-    primary: usize,
-    secondary: Option<usize>,
-    shade: Shade,
-) {
-    put(primary, shade.primary, 4);
-    if let (Some(at), Some(_)) = (secondary, layout.secondary) {
-        put(at, shade.secondary, 4);
-    }
 }
 
 /// Splits a `glBegin`/`glEnd` block of `n` vertices into triangles, calling
