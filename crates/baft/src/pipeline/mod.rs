@@ -504,6 +504,10 @@ fn rasterize(
         .zip(depth.par_chunks_mut(band_len))
         .zip(stencil.par_chunks_mut(band_len))
         .enumerate()
+        // One band per task: bands differ widely in work (a picture's
+        // middle holds more than its edges), and rayon's halving would
+        // otherwise hand each thread long runs of them.
+        .with_max_len(1)
         .for_each(|(b, ((color, depth), stencil))| {
             let mut band = Band {
                 color,
