@@ -549,29 +549,13 @@ impl Sampler<'_> {
         let (alpha, beta) = (u - fu, v - fv);
         let (mut i0, mut j0) = (fu.trunc_int(), fv.trunc_int());
         let (mut i1, mut j1) = (i0 + I::splat(1), j0 + I::splat(1));
-        // REPEAT's rem_euclid: a wrapped coordinate is in [0, 1], so the
-        // indices are in [−1, N] and one addition or subtraction wraps them.
-        let wrap = |i: I, n: I| {
-            let i = i.simd_lt(I::splat(0)).select(i + n, i);
-            i.simd_ge(n).select(i - n, i)
-        };
-        // For a power-of-two size N that is `i & (N − 1)`, one instruction.
-        let pow2 = |n: fn(&Level<'_>) -> i32| lv.quads.iter().all(|l| n(l).count_ones() == 1);
         if self.wrap_s == Wrap::Repeat {
-            (i0, i1) = if pow2(|l| l.width) {
-                let m = lv.width - I::splat(1);
-                (i0 & m, i1 & m)
-            } else {
-                (wrap(i0, lv.width), wrap(i1, lv.width))
-            };
+            let pow2 = lv.quads.iter().all(|l| l.width.count_ones() == 1);
+            (i0, i1) = (repeat(i0, lv.width, pow2), repeat(i1, lv.width, pow2));
         }
         if self.wrap_t == Wrap::Repeat {
-            (j0, j1) = if pow2(|l| l.height) {
-                let m = lv.height - I::splat(1);
-                (j0 & m, j1 & m)
-            } else {
-                (wrap(j0, lv.height), wrap(j1, lv.height))
-            };
+            let pow2 = lv.quads.iter().all(|l| l.height.count_ones() == 1);
+            (j0, j1) = (repeat(j0, lv.height, pow2), repeat(j1, lv.height, pow2));
         }
         let t00 = self.fetch_lanes(&lv, i0, j0);
         let t10 = self.fetch_lanes(&lv, i1, j0);
@@ -626,6 +610,18 @@ impl Sampler<'_> {
         let border = self.border.to_array();
         [0, 1, 2, 3].map(|c| inside.select(texels[c], F::splat(border[c])))
     }
+}
+
+/// REPEAT's `i.rem_euclid(n)` for the indices of a wrapped coordinate,
+/// which is in [0, 1], so that `i` is in [−1, N]: one addition or
+/// subtraction wraps it, and for power-of-two sizes (`pow2`) a mask does.
+#[inline]
+fn repeat(i: I, n: I, pow2: bool) -> I {
+    if pow2 {
+        return i & (n - I::splat(1));
+    }
+    let i = i.simd_lt(I::splat(0)).select(i + n, i);
+    i.simd_ge(n).select(i - n, i)
 }
 
 /// The levels a block's quads read, one per quad, with their sizes in
