@@ -3,15 +3,11 @@
 //! interpolated value draws (shadows included); bad keys are refused with
 //! their line and key.
 
-use baft::Renderer;
-use baft::scene::{RenderOptions, Scene};
+mod common;
 
-fn load(text: &str) -> Scene {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("scene.toml");
-    std::fs::write(&path, text).unwrap();
-    Scene::load(&path).unwrap_or_else(|e| panic!("{e}"))
-}
+use baft::Renderer;
+use baft::scene::RenderOptions;
+use common::{load_err, load_text as load};
 
 fn render(text: &str, frame: f64) -> baft::Target {
     let options = RenderOptions {
@@ -21,16 +17,6 @@ fn render(text: &str, frame: f64) -> baft::Target {
     load(text)
         .render(&options, &Renderer::new(2).unwrap())
         .unwrap()
-}
-
-fn load_err(text: &str) -> String {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("scene.toml");
-    std::fs::write(&path, text).unwrap();
-    match Scene::load(&path) {
-        Ok(_) => panic!("expected an error"),
-        Err(e) => e.to_string(),
-    }
 }
 
 /// A lit, textured cube over a floor; `camera`, `light` and `cube` are the

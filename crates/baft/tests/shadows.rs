@@ -6,26 +6,13 @@
 mod common;
 
 use baft::Renderer;
-use baft::scene::{RenderOptions, Scene};
+use baft::scene::RenderOptions;
+use common::{load_err, load_text};
 
 fn render(text: &str) -> baft::Target {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("scene.toml");
-    std::fs::write(&path, text).unwrap();
-    let scene = Scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
-    scene
+    load_text(text)
         .render(&RenderOptions::default(), &Renderer::new(2).unwrap())
         .unwrap()
-}
-
-fn load_err(text: &str) -> String {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("scene.toml");
-    std::fs::write(&path, text).unwrap();
-    match Scene::load(&path) {
-        Ok(_) => panic!("expected an error"),
-        Err(e) => e.to_string(),
-    }
 }
 
 /// A lit floor of `half` under a light `elevation` degrees above the

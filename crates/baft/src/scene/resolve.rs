@@ -1179,16 +1179,7 @@ impl Resolver<'_> {
                 (image, Format::Rgb)
             }
         };
-        let format = match &t.format {
-            None => natural,
-            Some(name) => self.named(
-                &at.key("format"),
-                name,
-                Format::parse,
-                Format::NAMES,
-                "texture format",
-            )?,
-        };
+        let format = self.format(t, at, natural)?;
         let sampler = self.sampler(t, at)?;
         let mut texture = Texture::new(format, level0);
         let needs = sampler.min_filter.uses_mipmaps();
@@ -1339,16 +1330,7 @@ impl Resolver<'_> {
                 cubemap::split(&image, layout).map_err(|e| self.err(&key, e.to_string()))?;
             (faces, format)
         };
-        let format = match &t.format {
-            None => natural,
-            Some(name) => self.named(
-                &at.key("format"),
-                name,
-                Format::parse,
-                Format::NAMES,
-                "texture format",
-            )?,
-        };
+        let format = self.format(t, at, natural)?;
         let mut texture =
             Texture::cube(format, faces).map_err(|e| self.err(&cat, e.to_string()))?;
         let mut sampler = self.sampler(t, at)?;
@@ -1397,6 +1379,21 @@ impl Resolver<'_> {
             seamless: t.seamless.unwrap_or(false),
             dynamic,
         })
+    }
+
+    /// The texture's `format`, or `natural` (what its image holds) when
+    /// the file gives none.
+    fn format(&self, t: &f::Texture, at: &KeyPath, natural: Format) -> Result<Format> {
+        match &t.format {
+            None => Ok(natural),
+            Some(name) => self.named(
+                &at.key("format"),
+                name,
+                Format::parse,
+                Format::NAMES,
+                "texture format",
+            ),
+        }
     }
 
     fn sampler(&self, t: &f::Texture, at: &KeyPath) -> Result<SamplerParams> {

@@ -491,26 +491,28 @@ mod tests {
         assert!(seamless.x > 0.4 && seamless.z > 0.4, "{seamless}");
     }
 
+    /// A `w`x`h` image of 2x2 cells whose texels code (cell column, cell
+    /// row, texel within the cell).
+    fn cells(w: u32, h: u32) -> TexImage {
+        let texels = (0..h)
+            .flat_map(|y| {
+                (0..w).map(move |x| {
+                    [
+                        (x / 2) as u8,
+                        (y / 2) as u8,
+                        (x % 2 + 2 * (y % 2)) as u8,
+                        255,
+                    ]
+                })
+            })
+            .collect();
+        TexImage::new(w, h, texels).unwrap()
+    }
+
     #[test]
     fn crosses_and_strips_cut_into_faces() {
         // A 4x3 cross of 2x2 cells, each cell's texels coding (column, row).
-        let cross = TexImage::new(
-            8,
-            6,
-            (0..6u32)
-                .flat_map(|y| {
-                    (0..8u32).map(move |x| {
-                        [
-                            (x / 2) as u8,
-                            (y / 2) as u8,
-                            (x % 2 + 2 * (y % 2)) as u8,
-                            255,
-                        ]
-                    })
-                })
-                .collect(),
-        )
-        .unwrap();
+        let cross = cells(8, 6);
         let faces = split(&cross, Layout::HorizontalCross).unwrap();
         let cell = |f: &TexImage| (f.texel(0, 0)[0], f.texel(0, 0)[1]);
         assert_eq!(
@@ -524,23 +526,7 @@ mod tests {
             .to_string();
         assert!(err.contains("4:3"), "{err}");
         // Vertical: −Z at the bottom is turned by 180°.
-        let vertical = TexImage::new(
-            6,
-            8,
-            (0..8u32)
-                .flat_map(|y| {
-                    (0..6u32).map(move |x| {
-                        [
-                            (x / 2) as u8,
-                            (y / 2) as u8,
-                            (x % 2 + 2 * (y % 2)) as u8,
-                            255,
-                        ]
-                    })
-                })
-                .collect(),
-        )
-        .unwrap();
+        let vertical = cells(6, 8);
         let faces = split(&vertical, Layout::VerticalCross).unwrap();
         assert_eq!(cell(&faces[5]), (1, 3));
         assert_eq!(

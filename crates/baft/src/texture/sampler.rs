@@ -127,6 +127,8 @@ struct Level<'t> {
     height: i32,
     fwidth: f32,
     fheight: f32,
+    /// The index of the last texel, for the vector sampler's clamp.
+    last: i32,
 }
 
 impl<'t> Level<'t> {
@@ -137,6 +139,7 @@ impl<'t> Level<'t> {
             height: image.height() as i32,
             fwidth: image.width() as f32,
             fheight: image.height() as f32,
+            last: i32::try_from(image.texels().len() - 1).unwrap_or(i32::MAX),
         }
     }
 }
@@ -158,6 +161,9 @@ pub struct Sampler<'t> {
     c: f32,
     /// What the vector sampler may skip for this texture.
     channels: Channels,
+    /// Whether every level's width, and every level's height, is a power
+    /// of two (REPEAT then wraps indices with a mask).
+    pow2: [bool; 2],
 }
 
 /// Channels the vector sampler need not compute. With REPEAT on both axes
@@ -247,6 +253,10 @@ impl<'t> Sampler<'t> {
         } else {
             0.0
         };
+        let pow2 = [
+            levels.iter().all(|l| l.width.count_ones() == 1),
+            levels.iter().all(|l| l.height.count_ones() == 1),
+        ];
         Some(Sampler {
             levels,
             wrap_s: params.wrap_s,
@@ -269,6 +279,7 @@ impl<'t> Sampler<'t> {
             },
             c,
             channels: Channels::default(),
+            pow2,
         })
     }
 
@@ -550,11 +561,11 @@ impl Sampler<'_> {
         let (mut i0, mut j0) = (fu.trunc_int(), fv.trunc_int());
         let (mut i1, mut j1) = (i0 + I::splat(1), j0 + I::splat(1));
         if self.wrap_s == Wrap::Repeat {
-            let pow2 = lv.quads.iter().all(|l| l.width.count_ones() == 1);
+            let pow2 = self.pow2[0];
             (i0, i1) = (repeat(i0, lv.width, pow2), repeat(i1, lv.width, pow2));
         }
         if self.wrap_t == Wrap::Repeat {
-            let pow2 = lv.quads.iter().all(|l| l.height.count_ones() == 1);
+            let pow2 = self.pow2[1];
             (j0, j1) = (repeat(j0, lv.height, pow2), repeat(j1, lv.height, pow2));
         }
         let t00 = self.fetch_lanes(&lv, i0, j0);
@@ -642,7 +653,6 @@ impl<'a, 't> Levels<'a, 't> {
     #[inline]
     fn new(quads: [&'a Level<'t>; QUADS]) -> Self {
         let one = quads.iter().all(|l| std::ptr::eq(*l, quads[0]));
-        let last = |l: &Level<'_>| i32::try_from(l.texels.len() - 1).unwrap_or(i32::MAX);
         if one {
             let l = quads[0];
             return Levels {
@@ -651,7 +661,7 @@ impl<'a, 't> Levels<'a, 't> {
                 height: I::splat(l.height),
                 fwidth: F::splat(l.fwidth),
                 fheight: F::splat(l.fheight),
-                last: I::splat(last(l)),
+                last: I::splat(l.last),
                 one,
             };
         }
@@ -661,7 +671,7 @@ impl<'a, 't> Levels<'a, 't> {
             height: I::new(per_quad(quads.map(|l| l.height))),
             fwidth: F::new(per_quad(quads.map(|l| l.fwidth))),
             fheight: F::new(per_quad(quads.map(|l| l.fheight))),
-            last: I::new(per_quad(quads.map(last))),
+            last: I::new(per_quad(quads.map(|l| l.last))),
             one,
         }
     }

@@ -10,6 +10,25 @@ use baft::Renderer;
 use baft::pipeline::Target;
 use baft::scene::{RenderOptions, Scene};
 
+/// The scene file `text`, loaded as if from a file in a fresh directory.
+pub fn load_text(text: &str) -> Scene {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("scene.toml");
+    std::fs::write(&path, text).unwrap();
+    Scene::load(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The error loading the scene file `text` gives (it must give one).
+pub fn load_err(text: &str) -> String {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("scene.toml");
+    std::fs::write(&path, text).unwrap();
+    match Scene::load(&path) {
+        Ok(_) => panic!("expected an error"),
+        Err(e) => e.to_string(),
+    }
+}
+
 /// The repository's root directory.
 pub fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
