@@ -145,13 +145,15 @@ pub fn compose(ops: &[Op], frame: f64) -> Result<Mat4> {
         .try_fold(Mat4::IDENTITY, |m, op| Ok(m * op.matrix(frame)?))
 }
 
-/// `m`, unless an animation rate or a huge value made it non-finite.
-fn finite(m: Mat4, what: &str) -> Result<Mat4> {
+/// `m`, unless an animation rate or a huge value made it non-finite; `what`
+/// names it in the error (made only then: draws call this every frame).
+fn finite<S: std::fmt::Display>(m: Mat4, what: impl FnOnce() -> S) -> Result<Mat4> {
     if m.is_finite() {
         Ok(m)
     } else {
         Err(Error::Parameter(format!(
-            "{what} is not finite at this frame: a value or rate is too large"
+            "{} is not finite at this frame: a value or rate is too large",
+            what()
         )))
     }
 }
@@ -184,7 +186,7 @@ impl SceneLight {
     pub fn at(&self, frame: f64) -> Result<Light> {
         let mut light = self.light;
         if !self.transform.is_empty() {
-            let m = finite(compose(&self.transform, frame)?, "a light's transform")?;
+            let m = finite(compose(&self.transform, frame)?, || "a light's transform")?;
             light.position = m * light.position;
             light.spot_direction = m.transform_vector3(light.spot_direction);
         }
@@ -485,7 +487,7 @@ impl Scene {
             projection: self.projection(width, height, options.zoom)?,
             view: finite(
                 compose(&self.camera.view, options.frame)?,
-                "the camera's view",
+                || "the camera's view",
             )?,
             near_far: self.near_far(),
             width,
@@ -868,13 +870,7 @@ impl Scene {
                 * model;
         }
         let world = pass.premultiply.map_or(model, |m| m * model);
-        // `what` formats a message: only when there is one to give.
-        let modelview = v.view * world;
-        state.modelview = if modelview.is_finite() {
-            modelview
-        } else {
-            finite(modelview, &what())?
-        };
+        state.modelview = finite(v.view * world, what)?;
         state.viewport = Viewport::full(v.width, v.height);
         state.stencil = pass.stencil;
         state.shadows.clone_from(&pass.shadows);
