@@ -40,3 +40,5 @@ rm examples/.acne-no-bias.toml
 for scene in quad_fakesphere cube_t0 floor_nearest floor_linear floor_mipmap floor_mandrill_mipmap wrap_modes sphere_modulate cylinder_wrap spheremap_env cubemap_reflect shadow_planar shadow_map; do
   render "examples/reference/$scene.toml" -o "$out/reference-$scene.png"
 done
+# The speed chart is drawn from a saved run of bench/compare.sh (it is not rendered by baft).
+python3 bench/chart.py bench/results/2026-12-13.txt "$out/speed.png"; echo "  $out/speed.png"
