@@ -118,8 +118,12 @@ pub(crate) fn block(
     let row0 = (by - band.y0) as usize * band.width + bx as usize;
     let rows = [row0, row0 + band.width];
     let pixel = |l: usize| rows[l / ROW] + l % ROW;
-    let z = clamp(eval(&tri.z), F::splat(0.0), F::splat(1.0));
-    if let Some((func, _)) = fast.depth {
+    // Window z, only where the depth test reads it (without the test GL
+    // writes no depth either).
+    let z = fast
+        .depth
+        .map(|_| clamp(eval(&tri.z), F::splat(0.0), F::splat(1.0)));
+    if let (Some((func, _)), Some(z)) = (fast.depth, z) {
         let stored = if active == FULL {
             let (top, bottom) = (&band.depth[rows[0]..][..ROW], &band.depth[rows[1]..][..ROW]);
             F::new(std::array::from_fn(|l| {
@@ -179,7 +183,7 @@ pub(crate) fn block(
         ];
     }
 
-    if let Some((_, true)) = fast.depth {
+    if let (Some((_, true)), Some(z)) = (fast.depth, z) {
         store(band.depth, rows, active, z.to_array());
     }
     // `target::to_unorm8`: clamped, scaled, rounded to nearest; packed as
