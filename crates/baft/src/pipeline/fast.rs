@@ -22,7 +22,7 @@ use super::setup::{Plane, Triangle};
 use super::state::{CompareFunc, TexEnvMode};
 use super::vertex::COLOR;
 use crate::lanes::{
-    F, FULL, I, LANE_DX, LANE_DY, LANES, Mask, QUADS, ROW, clamp, float_mask, glam_clamp,
+    F, FULL, I, LANE_DX, LANE_DY, LANES, Mask, ROW, clamp, float_mask, glam_clamp, quad,
     quad_origin,
 };
 use crate::texture::{Format, Sampler};
@@ -163,13 +163,14 @@ pub(crate) fn block(
         };
         let at = unit.coords;
         let (s, t, q) = (var(at), var(at + 1), var(at + 3));
-        let lambda = if unit.needs_lod {
-            lods(sampler, s, t, q)
-        } else {
-            [0.0; QUADS]
-        };
         let inv_q = F::splat(1.0) / q;
-        let texel = sampler.sample_lanes(s * inv_q, t * inv_q, lambda, active);
+        let (s, t) = (s * inv_q, t * inv_q);
+        let lambda = if unit.needs_lod {
+            lods(sampler, s, t)
+        } else {
+            zero
+        };
+        let texel = sampler.sample_lanes(s, t, lambda, active);
         color = tex_env_lanes(unit, color, texel);
     }
     if let Some(at) = fast.secondary {
@@ -227,15 +228,16 @@ fn depth_passes(func: CompareFunc, z: F, stored: F) -> Mask {
 }
 
 /// λ of the block's quads, as `Unit::lod` computes it from each quad's
-/// first three pixels.
+/// first three pixels (`s`, `t` divided by q), in every lane of the quad.
 #[inline]
-fn lods(sampler: &Sampler<'_>, s: F, t: F, q: F) -> [f32; QUADS] {
-    let (s, t) = ((s / q).to_array(), (t / q).to_array());
-    std::array::from_fn(|k| {
-        // The quad's top-left, top-right and bottom-left pixels.
-        let (o, x, y) = (quad_origin(k), quad_origin(k) + 1, quad_origin(k) + ROW);
-        sampler.lod(s[x] - s[o], t[x] - t[o], s[y] - s[o], t[y] - t[o])
-    })
+fn lods(sampler: &Sampler<'_>, s: F, t: F) -> F {
+    let (s, t) = (s.to_array(), t.to_array());
+    // Each lane's quad's top-left, top-right or bottom-left pixel.
+    let at = |v: &[f32; LANES], d: usize| {
+        F::new(std::array::from_fn(|l| v[quad_origin(quad(l)) + d]))
+    };
+    let (s0, t0) = (at(&s, 0), at(&t, 0));
+    sampler.lod_lanes(at(&s, 1) - s0, at(&t, 1) - t0, at(&s, ROW) - s0, at(&t, ROW) - t0)
 }
 
 /// `fragment::tex_env` lane by lane.

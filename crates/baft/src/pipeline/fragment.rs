@@ -66,7 +66,11 @@ impl Unit<'_> {
     pub fn lod(&self, c: &[Vec4; 4]) -> f32 {
         match &self.lookup {
             Lookup::TwoD(sampler) => {
-                let st = c.map(|v| (v.x / v.w, v.y / v.w));
+                // (s/q, t/q) as `sample` divides them: one division each.
+                let st = c.map(|v| {
+                    let inv_q = 1.0 / v.w;
+                    (v.x * inv_q, v.y * inv_q)
+                });
                 sampler.lod(
                     st[1].0 - st[0].0,
                     st[1].1 - st[0].1,

@@ -26,7 +26,9 @@ use glam::Vec4;
 
 use super::Texture;
 use super::image::{Format, TexImage};
-use crate::lanes::{F, I, LANES, Mask, QUADS, float_mask, per_quad, quad};
+use crate::lanes::{
+    F, FULL, I, LANES, Mask, QUADS, clamp, float_mask, per_quad, quad, quad_origin,
+};
 
 named_enum! {
     /// A wrap mode (GL 1.5 §3.8.7), set separately for s and t.
@@ -456,28 +458,42 @@ impl<'t> Sampler<'t> {
 const LANES_LIMIT: f32 = 4_194_304.0;
 
 impl Sampler<'_> {
+    /// [`Sampler::lod`] lane by lane: the same operations in the same order.
+    #[inline]
+    pub(crate) fn lod_lanes(&self, dsdx: F, dtdx: F, dsdy: F, dtdy: F) -> F {
+        let (w, h) = self.base_size();
+        let (w, h) = (F::splat(w), F::splat(h));
+        let (dudx, dvdx, dudy, dvdy) = (dsdx * w, dtdx * h, dsdy * w, dtdy * h);
+        let rho2 = max_lanes(dudx * dudx + dvdx * dvdx, dudy * dudy + dvdy * dvdy);
+        let lambda = F::splat(0.5) * log2_lanes(rho2) + F::splat(self.bias);
+        clamp(lambda, F::splat(self.min_lod), F::splat(self.max_lod))
+    }
+
     /// [`Sampler::sample`] for the pixels of a block (see [`crate::lanes`]),
-    /// quad `k` at level of detail `lambda[k]`; only the lanes in `active`
-    /// matter. Returns red, green, blue, alpha. Bit-identical to the scalar
-    /// code: the same arithmetic, lane by lane.
-    pub(crate) fn sample_lanes(&self, s: F, t: F, lambda: [f32; QUADS], active: Mask) -> [F; 4] {
+    /// lane `l` at level of detail `lambda[l]`, which is the same for the
+    /// four lanes of a quad; only the lanes in `active` matter. Returns
+    /// red, green, blue, alpha. Bit-identical to the scalar code: the same
+    /// arithmetic, lane by lane.
+    pub(crate) fn sample_lanes(&self, s: F, t: F, lambda: F, active: Mask) -> [F; 4] {
         let limit = F::splat(LANES_LIMIT);
         let wild = !(s.abs().simd_lt(limit) & t.abs().simd_lt(limit)).to_bitmask() as Mask;
         if wild & active != 0 {
             return self.sample_lanes_scalar(s, t, lambda, active);
         }
-        let choice = lambda.map(|l| self.levels_for(l));
+        if let Some(choice) = self.choice_lanes(lambda) {
+            return self.sample_levels(s, t, choice);
+        }
+        // The quads filter differently (some magnified, some minified, or
+        // some past the last level): each kind on its own, with the other
+        // quads reading as a quad of that kind does, then the lanes put
+        // together.
+        let lambda = lambda.to_array();
+        let choice: [LevelChoice; QUADS] =
+            std::array::from_fn(|k| self.levels_for(lambda[quad_origin(k)]));
         let kind = |c: LevelChoice| match c {
             LevelChoice::One(_, linear) => (false, linear),
             LevelChoice::Two(_, _, linear) => (true, linear),
         };
-        let first = kind(choice[0]);
-        if choice.iter().all(|&c| kind(c) == first) {
-            return self.sample_choice(s, t, choice);
-        }
-        // The quads filter differently (some magnified, some minified):
-        // each kind on its own, with the other quads reading as a quad of
-        // that kind does, then the lanes put together.
         let mut out = [F::splat(0.0); 4];
         let mut done = [false; QUADS];
         for k in 0..QUADS {
@@ -486,8 +502,9 @@ impl Sampler<'_> {
             }
             let this = kind(choice[k]);
             let mine: [bool; QUADS] = std::array::from_fn(|j| kind(choice[j]) == this);
-            let these = std::array::from_fn(|j| if mine[j] { choice[j] } else { choice[k] });
-            let v = self.sample_choice(s, t, these);
+            let these: [LevelChoice; QUADS] =
+                std::array::from_fn(|j| if mine[j] { choice[j] } else { choice[k] });
+            let v = self.sample_levels(s, t, Choice::of(these));
             let lanes = float_mask(I::new(per_quad(mine.map(|m| -i32::from(m)))));
             for c in 0..4 {
                 out[c] = lanes.select(v[c], out[c]);
@@ -500,12 +517,12 @@ impl Sampler<'_> {
     }
 
     /// The scalar sampler lane by lane, for lanes the vector code cannot take.
-    fn sample_lanes_scalar(&self, s: F, t: F, lambda: [f32; QUADS], active: Mask) -> [F; 4] {
-        let (s, t) = (s.to_array(), t.to_array());
+    fn sample_lanes_scalar(&self, s: F, t: F, lambda: F, active: Mask) -> [F; 4] {
+        let (s, t, lambda) = (s.to_array(), t.to_array(), lambda.to_array());
         let mut out = [[0.0f32; LANES]; 4];
         for l in 0..LANES {
             if active & (1 << l) != 0 {
-                let v = self.sample(s[l], t[l], lambda[quad(l)]);
+                let v = self.sample(s[l], t[l], lambda[l]);
                 for c in 0..4 {
                     out[c][l] = v[c];
                 }
@@ -514,31 +531,63 @@ impl Sampler<'_> {
         out.map(F::new)
     }
 
-    /// All quads read levels the same way (`choice`s of one kind).
-    fn sample_choice(&self, s: F, t: F, choice: [LevelChoice; QUADS]) -> [F; 4] {
-        match choice[0] {
-            LevelChoice::One(_, linear) => {
-                let d = choice.map(|c| match c {
-                    LevelChoice::One(d, _) => d,
-                    LevelChoice::Two(..) => unreachable!("choices of one kind"),
-                });
-                self.filter_lanes(d, linear, s, t)
+    /// [`Sampler::levels_for`] for every lane at once, when all quads read
+    /// their levels the same way: all magnified, or all minified and, for
+    /// the `*_MIPMAP_LINEAR` filters, all blending two levels or all past
+    /// the last one. `None` otherwise.
+    #[inline]
+    fn choice_lanes(&self, lambda: F) -> Option<Choice> {
+        let q = self.levels.len() - 1;
+        let mipmap_linear_filter = matches!(
+            self.min,
+            MinFilter::Linear | MinFilter::LinearMipmapNearest | MinFilter::LinearMipmapLinear
+        );
+        // NaN λ magnifies, as in `sample`.
+        let minified = lambda.simd_gt(F::splat(self.c)).to_bitmask() as Mask;
+        if minified == 0 {
+            return Some(Choice::One([0; QUADS], self.mag == MagFilter::Linear));
+        }
+        if minified != FULL {
+            return None;
+        }
+        let lin = mipmap_linear_filter;
+        let per_quad_level = |d: I| {
+            let d = d.to_array();
+            std::array::from_fn(|k| d[quad_origin(k)] as usize)
+        };
+        match self.min {
+            MinFilter::Nearest | MinFilter::Linear => Some(Choice::One([0; QUADS], lin)),
+            MinFilter::NearestMipmapNearest | MinFilter::LinearMipmapNearest => {
+                // eq. 3.20, as `levels_for`; λ is first kept below q + 1,
+                // where d is q either way, so that the conversion is exact.
+                let kept = lambda.fast_min(F::splat(q as f32 + 1.0));
+                let d = (kept + F::splat(0.5)).ceil().trunc_int() - I::splat(1);
+                let low: I = wide::bytemuck::cast(lambda.simd_le(F::splat(0.5)));
+                let d = low.select(I::splat(0), d).min(I::splat(q as i32));
+                Some(Choice::One(per_quad_level(d), lin))
             }
-            LevelChoice::Two(_, _, linear) => {
-                let (d, f) = (
-                    choice.map(|c| match c {
-                        LevelChoice::Two(d, _, _) => d,
-                        LevelChoice::One(..) => unreachable!("choices of one kind"),
-                    }),
-                    choice.map(|c| match c {
-                        LevelChoice::Two(_, f, _) => f,
-                        LevelChoice::One(..) => 0.0,
-                    }),
-                );
+            MinFilter::NearestMipmapLinear | MinFilter::LinearMipmapLinear => {
+                let past = lambda.simd_ge(F::splat(q as f32)).to_bitmask() as Mask;
+                if past == FULL {
+                    Some(Choice::One([q; QUADS], lin))
+                } else if past == 0 {
+                    let d1 = lambda.floor();
+                    Some(Choice::Two(per_quad_level(d1.trunc_int()), lambda - d1, lin))
+                } else {
+                    None
+                }
+            }
+        }
+    }
+
+    /// Filters each quad's level(s) as `choice` says.
+    fn sample_levels(&self, s: F, t: F, choice: Choice) -> [F; 4] {
+        match choice {
+            Choice::One(d, linear) => self.filter_lanes(d, linear, s, t),
+            Choice::Two(d, f, linear) => {
                 // eq. 3.21: t1 + (t2 − t1)·frac(λ), per quad.
                 let t1 = self.filter_lanes(d, linear, s, t);
                 let t2 = self.filter_lanes(d.map(|d| d + 1), linear, s, t);
-                let f = F::new(per_quad(f));
                 [0, 1, 2, 3].map(|c| t1[c] + (t2[c] - t1[c]) * f)
             }
         }
@@ -790,6 +839,41 @@ pub(crate) enum LevelChoice {
     Two(usize, f32, bool),
 }
 
+/// The levels each quad of a block reads, all in the same way: one level
+/// per quad (filtered LINEAR if `true`), or two blended by each lane's
+/// fraction.
+#[derive(Clone, Copy)]
+enum Choice {
+    One([usize; QUADS], bool),
+    Two([usize; QUADS], F, bool),
+}
+
+impl Choice {
+    /// The quads' choices, which must be of one kind.
+    fn of(choice: [LevelChoice; QUADS]) -> Self {
+        match choice[0] {
+            LevelChoice::One(_, linear) => Choice::One(
+                choice.map(|c| match c {
+                    LevelChoice::One(d, _) => d,
+                    LevelChoice::Two(..) => unreachable!("choices of one kind"),
+                }),
+                linear,
+            ),
+            LevelChoice::Two(_, _, linear) => {
+                let d = choice.map(|c| match c {
+                    LevelChoice::Two(d, _, _) => d,
+                    LevelChoice::One(..) => unreachable!("choices of one kind"),
+                });
+                let f = choice.map(|c| match c {
+                    LevelChoice::Two(_, f, _) => f,
+                    LevelChoice::One(..) => 0.0,
+                });
+                Choice::Two(d, F::new(per_quad(f)), linear)
+            }
+        }
+    }
+}
+
 /// A coordinate after its wrap mode, `s'`, and scaled to texels, `u = s'·N`.
 #[derive(Clone, Copy)]
 struct Wrapped {
@@ -877,6 +961,42 @@ pub(crate) fn log2(x: f32) -> f32 {
     e as f32 + series
 }
 
+/// `a.max(b)` lane by lane for a and b not −0: NaN gives the other one.
+#[inline]
+fn max_lanes(a: F, b: F) -> F {
+    let m = a.simd_lt(b).select(b, a);
+    a.simd_ne(a).select(b, m)
+}
+
+/// [`log2`] lane by lane: the same operations, with the special cases
+/// selected rather than branched to.
+#[inline]
+pub(crate) fn log2_lanes(x: F) -> F {
+    let (zero, inf) = (F::splat(0.0), F::splat(f32::INFINITY));
+    let special = !(x.simd_gt(zero) & x.simd_lt(inf));
+    let special_value = x.simd_eq(zero).select(
+        F::splat(f32::NEG_INFINITY),
+        x.simd_eq(inf).select(x, F::splat(f32::NAN)),
+    );
+    let subnormal = x.simd_lt(F::splat(f32::MIN_POSITIVE));
+    let x = subnormal.select(x * F::splat(8_388_608.0), x);
+    let shift: I = wide::bytemuck::cast(subnormal);
+    let bits: I = wide::bytemuck::cast(x);
+    let e = ((bits >> 23_u32) - I::splat(127)) - (shift & I::splat(23));
+    let m: F = wide::bytemuck::cast((bits & I::splat(0x007f_ffff)) | I::splat(0x3f80_0000));
+    let big = m.simd_gt(F::splat(std::f32::consts::SQRT_2));
+    let m = big.select(m * F::splat(0.5), m);
+    let e = e - wide::bytemuck::cast::<F, I>(big);
+    let one = F::splat(1.0);
+    let f = (m - one) / (m + one);
+    let f2 = f * f;
+    const K: f32 = 2.0 * std::f32::consts::LOG2_E;
+    let k = |c: f32| F::splat(c);
+    let series = f
+        * (k(K) + f2 * (k(K / 3.0) + f2 * (k(K / 5.0) + f2 * (k(K / 7.0) + f2 * k(K / 9.0)))));
+    special.select(special_value, e.round_float() + series)
+}
+
 /// `x.floor()` without a call: on x86-64 before SSE4.1, `f32::floor` is a
 /// call into libm (5% of a textured frame, measured with perf). Values of
 /// 2^23 and beyond are integers already; NaN gives 0.
@@ -949,6 +1069,68 @@ mod tests {
 
     fn texel_of(v: Vec4) -> (u8, u8) {
         ((v.x * 255.0).round() as u8, (v.y * 255.0).round() as u8)
+    }
+
+    /// Every lane of `log2_lanes` is `log2` of it, bit for bit: the special
+    /// values, subnormals, and a spread of every binade.
+    #[test]
+    fn lanes_log2_exactly_as_one() {
+        let mut xs = vec![
+            0.0f32,
+            -0.0,
+            -1.0,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            f32::MIN_POSITIVE,
+            f32::MAX,
+            std::f32::consts::SQRT_2,
+            f32::from_bits(std::f32::consts::SQRT_2.to_bits() + 1),
+        ];
+        for bits in (0..u32::MAX).step_by(65_521) {
+            xs.push(f32::from_bits(bits));
+        }
+        for chunk in xs.chunks(LANES) {
+            let mut lanes = [1.0f32; LANES];
+            lanes[..chunk.len()].copy_from_slice(chunk);
+            let got = log2_lanes(F::new(lanes)).to_array();
+            for (x, y) in lanes.iter().zip(got) {
+                let want = log2(*x);
+                assert!(
+                    want.to_bits() == y.to_bits() || (want.is_nan() && y.is_nan()),
+                    "log2({x:e}): {y:e}, not {want:e}"
+                );
+            }
+        }
+    }
+
+    proptest! {
+        /// `lod_lanes` is `lod` lane by lane, bit for bit, whatever the
+        /// derivatives, bias and limits.
+        #[test]
+        fn lanes_lod_exactly_as_one(
+            d in prop::collection::vec(prop_oneof![
+                8 => -2.0f32..2.0,
+                1 => prop::sample::select(vec![0.0f32, -0.0, 1e-30, 1e30, f32::NAN, f32::INFINITY]),
+            ], 4 * LANES),
+            bias in -4.0f32..4.0,
+            limits in prop::sample::select(vec![(-1000.0f32, 1000.0f32), (0.5, 2.5), (3.0, 1.0),
+                (f32::NEG_INFINITY, f32::INFINITY)]),
+        ) {
+            let tex = coords_texture(64, 32).with_box_mipmaps();
+            let p = SamplerParams {
+                lod_bias: bias, min_lod: limits.0, max_lod: limits.1,
+                ..params(Wrap::Repeat, MagFilter::Linear, MinFilter::LinearMipmapLinear)
+            };
+            let smp = Sampler::new(&tex, &p, 0.0).unwrap();
+            let lane = |k: usize| F::new(std::array::from_fn(|l| d[k * LANES + l]));
+            let got = smp.lod_lanes(lane(0), lane(1), lane(2), lane(3)).to_array();
+            for l in 0..LANES {
+                let want = smp.lod(d[l], d[LANES + l], d[2 * LANES + l], d[3 * LANES + l]);
+                prop_assert!(want.to_bits() == got[l].to_bits() || (want.is_nan() && got[l].is_nan()),
+                    "lane {}: {} not {}", l, got[l], want);
+            }
+        }
     }
 
     #[test]
@@ -1032,7 +1214,8 @@ mod tests {
             min in prop::sample::select(MinFilter::ALL.to_vec()),
             s in prop::collection::vec(coordinate(), LANES),
             t in prop::collection::vec(coordinate(), LANES),
-            lambda in prop::collection::vec(prop_oneof![-2.0f32..6.0, Just(0.5), Just(0.0), Just(f32::NAN)], QUADS),
+            lambda in prop::collection::vec(prop_oneof![-2.0f32..6.0, Just(0.5), Just(0.0), Just(f32::NAN),
+                Just(1e30), Just(f32::INFINITY)], QUADS),
             active in 1..=Mask::MAX,
         ) {
             let tex = noise_texture_as(format, w, h, seed);
@@ -1045,7 +1228,8 @@ mod tests {
             let (s, t): ([f32; LANES], [f32; LANES]) =
                 (s.try_into().unwrap(), t.try_into().unwrap());
             let lambda: [f32; QUADS] = lambda.try_into().unwrap();
-            let got = smp.sample_lanes(F::new(s), F::new(t), lambda, active).map(|c| c.to_array());
+            let got = smp.sample_lanes(F::new(s), F::new(t), F::new(per_quad(lambda)), active)
+                .map(|c| c.to_array());
             for l in 0..LANES {
                 if active & (1 << l) == 0 {
                     continue;
