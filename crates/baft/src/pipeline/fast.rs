@@ -233,11 +233,15 @@ fn depth_passes(func: CompareFunc, z: F, stored: F) -> Mask {
 fn lods(sampler: &Sampler<'_>, s: F, t: F) -> F {
     let (s, t) = (s.to_array(), t.to_array());
     // Each lane's quad's top-left, top-right or bottom-left pixel.
-    let at = |v: &[f32; LANES], d: usize| {
-        F::new(std::array::from_fn(|l| v[quad_origin(quad(l)) + d]))
-    };
+    let at =
+        |v: &[f32; LANES], d: usize| F::new(std::array::from_fn(|l| v[quad_origin(quad(l)) + d]));
     let (s0, t0) = (at(&s, 0), at(&t, 0));
-    sampler.lod_lanes(at(&s, 1) - s0, at(&t, 1) - t0, at(&s, ROW) - s0, at(&t, ROW) - t0)
+    sampler.lod_lanes(
+        at(&s, 1) - s0,
+        at(&t, 1) - t0,
+        at(&s, ROW) - s0,
+        at(&t, ROW) - t0,
+    )
 }
 
 /// `fragment::tex_env` lane by lane.

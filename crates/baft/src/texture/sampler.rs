@@ -572,7 +572,11 @@ impl Sampler<'_> {
                     Some(Choice::One([q; QUADS], lin))
                 } else if past == 0 {
                     let d1 = lambda.floor();
-                    Some(Choice::Two(per_quad_level(d1.trunc_int()), lambda - d1, lin))
+                    Some(Choice::Two(
+                        per_quad_level(d1.trunc_int()),
+                        lambda - d1,
+                        lin,
+                    ))
                 } else {
                     None
                 }
@@ -992,8 +996,8 @@ pub(crate) fn log2_lanes(x: F) -> F {
     let f2 = f * f;
     const K: f32 = 2.0 * std::f32::consts::LOG2_E;
     let k = |c: f32| F::splat(c);
-    let series = f
-        * (k(K) + f2 * (k(K / 3.0) + f2 * (k(K / 5.0) + f2 * (k(K / 7.0) + f2 * k(K / 9.0)))));
+    let series =
+        f * (k(K) + f2 * (k(K / 3.0) + f2 * (k(K / 5.0) + f2 * (k(K / 7.0) + f2 * k(K / 9.0)))));
     special.select(special_value, e.round_float() + series)
 }
 
