@@ -586,6 +586,19 @@ impl Sampler<'_> {
 
     /// Filters each quad's level(s) as `choice` says.
     fn sample_levels(&self, s: F, t: F, choice: Choice) -> [F; 4] {
+        if self.pow2 == [true; 2] && (self.wrap_s, self.wrap_t) == (Wrap::Repeat, Wrap::Repeat) {
+            match (self.channels.grey, self.channels.opaque) {
+                (false, false) => return self.repeat_pow2::<false, false>(s, t, choice),
+                (false, true) => return self.repeat_pow2::<false, true>(s, t, choice),
+                (true, false) => return self.repeat_pow2::<true, false>(s, t, choice),
+                (true, true) => return self.repeat_pow2::<true, true>(s, t, choice),
+            }
+        }
+        self.sample_levels_any(s, t, choice)
+    }
+
+    /// [`Sampler::sample_levels`] for every state.
+    fn sample_levels_any(&self, s: F, t: F, choice: Choice) -> [F; 4] {
         match choice {
             Choice::One(d, linear) => self.filter_lanes(d, linear, s, t),
             Choice::Two(d, f, linear) => {
@@ -595,6 +608,97 @@ impl Sampler<'_> {
                 [0, 1, 2, 3].map(|c| t1[c] + (t2[c] - t1[c]) * f)
             }
         }
+    }
+
+    /// [`Sampler::sample_levels`] for the most common state, made for it:
+    /// REPEAT on both axes of power-of-two levels, LINEAR within each
+    /// level, every quad of the block reading the same level(s). The
+    /// channels the format makes known (`GREY`: R = G = B, `OPAQUE`:
+    /// alpha 1, see `Channels`) are not computed. Anything else goes to
+    /// the general code. The same arithmetic as `filter_lanes` and
+    /// `sample_levels_any`, so the same results. Not inlined: on its own
+    /// the compiler keeps its vectors in registers.
+    #[inline(never)]
+    fn repeat_pow2<const GREY: bool, const OPAQUE: bool>(
+        &self,
+        s: F,
+        t: F,
+        choice: Choice,
+    ) -> [F; 4] {
+        let same = |d: [usize; QUADS]| d.iter().all(|&k| k == d[0]);
+        // REPEAT's wrap, the same at every level.
+        let wrapped = || (s - s.floor(), t - t.floor());
+        match choice {
+            Choice::One(d, true) if same(d) => {
+                let (s, t) = wrapped();
+                self.bilinear_repeat_pow2::<GREY, OPAQUE>(&self.levels[d[0]], s, t)
+            }
+            Choice::Two(d, f, true) if same(d) => {
+                let (s, t) = wrapped();
+                let t1 = self.bilinear_repeat_pow2::<GREY, OPAQUE>(&self.levels[d[0]], s, t);
+                let t2 = self.bilinear_repeat_pow2::<GREY, OPAQUE>(&self.levels[d[0] + 1], s, t);
+                let r = t1[0] + (t2[0] - t1[0]) * f;
+                let [g, b] = if GREY {
+                    [r; 2]
+                } else {
+                    [t1[1] + (t2[1] - t1[1]) * f, t1[2] + (t2[2] - t1[2]) * f]
+                };
+                let a = if OPAQUE {
+                    F::splat(OPAQUE_ALPHA)
+                } else {
+                    t1[3] + (t2[3] - t1[3]) * f
+                };
+                [r, g, b, a]
+            }
+            _ => self.sample_levels_any(s, t, choice),
+        }
+    }
+
+    /// eq. 3.22–3.23 within `level` for coordinates `s`, `t` wrapped by
+    /// REPEAT (in [0, 1)), the level's sides powers of two: indices wrap
+    /// with a mask, and rows are found with a shift.
+    #[inline(always)]
+    fn bilinear_repeat_pow2<const GREY: bool, const OPAQUE: bool>(
+        &self,
+        level: &Level<'_>,
+        s: F,
+        t: F,
+    ) -> [F; 4] {
+        let half = F::splat(0.5);
+        let u = s * F::splat(level.fwidth) - half;
+        let v = t * F::splat(level.fheight) - half;
+        let (fu, fv) = (u.floor(), v.floor());
+        let (alpha, beta) = (u - fu, v - fv);
+        let (wm, hm) = (I::splat(level.width - 1), I::splat(level.height - 1));
+        let (i0, j0) = (fu.trunc_int(), fv.trunc_int());
+        let one = I::splat(1);
+        let (i1, j1) = ((i0 + one) & wm, (j0 + one) & hm);
+        let (i0, j0) = (i0 & wm, j0 & hm);
+        let shift = level.width.trailing_zeros();
+        let (row0, row1) = (j0 << shift, j1 << shift);
+        let w00 = gather_level(level, row0 + i0);
+        let w10 = gather_level(level, row0 + i1);
+        let w01 = gather_level(level, row1 + i0);
+        let w11 = gather_level(level, row1 + i1);
+        let channel = |shift: u32| {
+            let (t00, t10) = (unpack_lanes(w00, shift), unpack_lanes(w10, shift));
+            let (t01, t11) = (unpack_lanes(w01, shift), unpack_lanes(w11, shift));
+            let bottom = t00 + (t10 - t00) * alpha;
+            let top = t01 + (t11 - t01) * alpha;
+            bottom + (top - bottom) * beta
+        };
+        let r = channel(0);
+        let [g, b] = if GREY {
+            [r; 2]
+        } else {
+            [channel(8), channel(16)]
+        };
+        let a = if OPAQUE {
+            F::splat(OPAQUE_ALPHA)
+        } else {
+            channel(24)
+        };
+        [r, g, b, a]
     }
 
     /// NEAREST or LINEAR within level `d[k]` for quad `k`.
@@ -637,7 +741,7 @@ impl Sampler<'_> {
             [lerp(1), lerp(2)]
         };
         let a = if self.channels.opaque {
-            F::splat(OPAQUE)
+            F::splat(OPAQUE_ALPHA)
         } else {
             lerp(3)
         };
@@ -659,7 +763,7 @@ impl Sampler<'_> {
                 [unpack_lanes(words, 8), unpack_lanes(words, 16)]
             };
             let a = if self.channels.opaque {
-                F::splat(OPAQUE)
+                F::splat(OPAQUE_ALPHA)
             } else {
                 unpack_lanes(words, 24)
             };
@@ -736,59 +840,73 @@ impl<'a, 't> Levels<'a, 't> {
     /// outside the triangle are not even finite, sometimes).
     #[inline]
     fn gather(&self, index: I) -> I {
-        let index: [i32; LANES] = index.max(I::splat(0)).min(self.last).to_array();
-        let mut words = [0i32; LANES];
-        for (half, out) in index.chunks_exact(8).zip(words.chunks_exact_mut(8)) {
-            let half: &[i32; 8] = half.try_into().expect("eight lanes");
-            let out: &mut [i32; 8] = out.try_into().expect("eight lanes");
-            *out = self.gather8(half);
-        }
-        I::new(words)
+        gather(&self.quads, self.one, index.max(I::splat(0)).min(self.last))
     }
+}
 
-    /// [`Levels::gather`] for eight lanes of a block's row (`lanes[k]` is
-    /// lane `k` or `k + 8`, of the same quad either way).
-    #[allow(unsafe_code)]
-    #[inline]
-    fn gather8(&self, lanes: &[i32; 8]) -> [i32; 8] {
-        #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
-        {
-            use std::arch::x86_64::{
-                __m256i, _mm256_i32gather_epi32, _mm256_mask_i32gather_epi32, _mm256_setzero_si256,
+/// [`Levels::gather`] for one level all lanes read.
+#[inline(always)]
+fn gather_level(level: &Level<'_>, index: I) -> I {
+    let index = index.max(I::splat(0)).min(I::splat(level.last));
+    gather(&[level; QUADS], true, index)
+}
+
+/// Texel `index[l]` of level `quads[quad(l)]` for every lane `l` (all of
+/// `quads[0]` if `one`); the indices must be inside their levels.
+#[inline(always)]
+fn gather(quads: &[&Level<'_>; QUADS], one: bool, index: I) -> I {
+    let index: [i32; LANES] = index.to_array();
+    let mut words = [0i32; LANES];
+    for (half, out) in index.chunks_exact(8).zip(words.chunks_exact_mut(8)) {
+        let half: &[i32; 8] = half.try_into().expect("eight lanes");
+        let out: &mut [i32; 8] = out.try_into().expect("eight lanes");
+        *out = gather8(quads, one, half);
+    }
+    I::new(words)
+}
+
+/// [`gather`] for eight lanes of a block's row (`lanes[k]` is lane `k` or
+/// `k + 8`, of the same quad either way).
+#[allow(unsafe_code)]
+#[inline(always)]
+fn gather8(quads: &[&Level<'_>; QUADS], one: bool, lanes: &[i32; 8]) -> [i32; 8] {
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    {
+        use std::arch::x86_64::{
+            __m256i, _mm256_i32gather_epi32, _mm256_mask_i32gather_epi32, _mm256_setzero_si256,
+        };
+        // SAFETY: AVX2 is enabled at compile time (the cfg above). Every
+        // lane's index was clamped into the texels of its quad's level
+        // (by `Levels::gather` or `gather_level`, the only callers), which
+        // are `[u8; 4]`, so each 4-byte read at `base + 4·index` is in
+        // bounds (gathers need no alignment); a masked gather reads only
+        // the lanes whose mask is set, each from the level of its quad.
+        // `[i32; 8]` and `__m256i` are the same 32 bytes.
+        unsafe {
+            let index = std::mem::transmute::<[i32; 8], __m256i>(*lanes);
+            let v = if one {
+                _mm256_i32gather_epi32::<4>(quads[0].texels.as_ptr().cast(), index)
+            } else {
+                let mut v = _mm256_setzero_si256();
+                for (k, level) in quads.iter().enumerate() {
+                    let mask: [i32; 8] = std::array::from_fn(|l| -i32::from(quad(l) == k));
+                    let mask = std::mem::transmute::<[i32; 8], __m256i>(mask);
+                    v = _mm256_mask_i32gather_epi32::<4>(
+                        v,
+                        level.texels.as_ptr().cast(),
+                        index,
+                        mask,
+                    );
+                }
+                v
             };
-            // SAFETY: AVX2 is enabled at compile time (the cfg above). Every
-            // lane's index was clamped into the texels of its quad's level,
-            // which are `[u8; 4]`, so each 4-byte read at `base + 4·index`
-            // is in bounds (gathers need no alignment); a masked gather
-            // reads only the lanes whose mask is set, each from the level of
-            // its quad. `[i32; 8]` and `__m256i` are the same 32 bytes.
-            unsafe {
-                let index = std::mem::transmute::<[i32; 8], __m256i>(*lanes);
-                let v = if self.one {
-                    _mm256_i32gather_epi32::<4>(self.quads[0].texels.as_ptr().cast(), index)
-                } else {
-                    let mut v = _mm256_setzero_si256();
-                    for (k, level) in self.quads.iter().enumerate() {
-                        let mask: [i32; 8] = std::array::from_fn(|l| -i32::from(quad(l) == k));
-                        let mask = std::mem::transmute::<[i32; 8], __m256i>(mask);
-                        v = _mm256_mask_i32gather_epi32::<4>(
-                            v,
-                            level.texels.as_ptr().cast(),
-                            index,
-                            mask,
-                        );
-                    }
-                    v
-                };
-                std::mem::transmute::<__m256i, [i32; 8]>(v)
-            }
+            std::mem::transmute::<__m256i, [i32; 8]>(v)
         }
-        #[cfg(not(all(target_arch = "x86_64", target_feature = "avx2")))]
-        {
-            std::array::from_fn(|l| {
-                i32::from_le_bytes(self.quads[quad(l)].texels[lanes[l] as usize])
-            })
-        }
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "avx2")))]
+    {
+        let _ = one;
+        std::array::from_fn(|l| i32::from_le_bytes(quads[quad(l)].texels[lanes[l] as usize]))
     }
 }
 
@@ -800,7 +918,7 @@ fn unpack_lanes(words: I, shift: u32) -> F {
 }
 
 /// A stored alpha of 255 as the sampler reads it.
-const OPAQUE: f32 = 255.0 * INV_255;
+const OPAQUE_ALPHA: f32 = 255.0 * INV_255;
 
 /// [`wrap_coord`] lane by lane, for finite lanes: `(s', u)`.
 #[inline]
@@ -1208,12 +1326,17 @@ mod tests {
         /// quads filtering alike or differently.
         #[test]
         fn lanes_sample_exactly_as_one(
-            (w, h) in (1u32..11, 1u32..11),
+            (w, h) in prop_oneof![
+                (1u32..11, 1u32..11),
+                (prop::sample::select(vec![1u32, 2, 4, 8, 16]), prop::sample::select(vec![1u32, 2, 4, 8, 16])),
+            ],
             seed in any::<u32>(),
             format in prop::sample::select(vec![Format::Rgba, Format::Rgb, Format::Luminance,
                 Format::LuminanceAlpha, Format::Intensity, Format::Alpha]),
-            wrap_s in prop::sample::select(Wrap::ALL.to_vec()),
-            wrap_t in prop::sample::select(Wrap::ALL.to_vec()),
+            (wrap_s, wrap_t) in prop_oneof![
+                (prop::sample::select(Wrap::ALL.to_vec()), prop::sample::select(Wrap::ALL.to_vec())),
+                Just((Wrap::Repeat, Wrap::Repeat)),
+            ],
             mag in prop::sample::select(MagFilter::ALL.to_vec()),
             min in prop::sample::select(MinFilter::ALL.to_vec()),
             s in prop::collection::vec(coordinate(), LANES),
@@ -1221,6 +1344,7 @@ mod tests {
             lambda in prop::collection::vec(prop_oneof![-2.0f32..6.0, Just(0.5), Just(0.0), Just(f32::NAN),
                 Just(1e30), Just(f32::INFINITY)], QUADS),
             active in 1..=Mask::MAX,
+            one_lambda in any::<bool>(),
         ) {
             let tex = noise_texture_as(format, w, h, seed);
             let p = SamplerParams {
@@ -1231,7 +1355,11 @@ mod tests {
             let smp = Sampler::new(&tex, &p, 0.0).unwrap();
             let (s, t): ([f32; LANES], [f32; LANES]) =
                 (s.try_into().unwrap(), t.try_into().unwrap());
-            let lambda: [f32; QUADS] = lambda.try_into().unwrap();
+            let mut lambda: [f32; QUADS] = lambda.try_into().unwrap();
+            if one_lambda {
+                // Every quad at the same λ, as most blocks are.
+                lambda = [lambda[0]; QUADS];
+            }
             let got = smp.sample_lanes(F::new(s), F::new(t), F::new(per_quad(lambda)), active)
                 .map(|c| c.to_array());
             for l in 0..LANES {
