@@ -79,6 +79,22 @@ pub(crate) fn float_mask(m: I) -> F {
     wide::bytemuck::cast(m)
 }
 
+/// The lanes `active` holds (bit `l` for lane `l`) as a lane mask.
+#[inline]
+pub(crate) fn lane_mask(active: Mask) -> I {
+    const BITS: [i32; LANES] = {
+        let mut bits = [0; LANES];
+        let mut l = 0;
+        while l < LANES {
+            bits[l] = 1 << l;
+            l += 1;
+        }
+        bits
+    };
+    let bits = I::new(BITS);
+    (I::splat(i32::from(active)) & bits).simd_eq(bits)
+}
+
 /// Lane values from one value per quad (see [`quad`]).
 #[inline]
 pub(crate) fn per_quad<T: Copy>(values: [T; QUADS]) -> [T; LANES] {
@@ -88,6 +104,20 @@ pub(crate) fn per_quad<T: Copy>(values: [T; QUADS]) -> [T; LANES] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn lane_masks_hold_the_lanes_of_their_bits() {
+        for active in [0, 1, 0b1010_0101, FULL >> 1, FULL] {
+            let m = lane_mask(active).to_array();
+            for (l, v) in m.iter().enumerate() {
+                assert_eq!(
+                    *v,
+                    if active & (1 << l) != 0 { -1 } else { 0 },
+                    "{active:b} {l}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn quads_are_two_by_two() {

@@ -22,7 +22,7 @@ use super::setup::{Plane, Triangle};
 use super::state::{CompareFunc, TexEnvMode};
 use super::vertex::COLOR;
 use crate::lanes::{
-    F, FULL, I, LANE_DX, LANE_DY, LANES, Mask, ROW, clamp, float_mask, glam_clamp, quad,
+    F, FULL, I, LANE_DX, LANE_DY, LANES, Mask, ROW, clamp, float_mask, glam_clamp, lane_mask, quad,
     quad_origin,
 };
 use crate::texture::{Format, Sampler};
@@ -112,11 +112,15 @@ pub(crate) fn block(
     let eval = |p: &Plane| F::splat(p.a) + fx * F::splat(p.dx) + fy * F::splat(p.dy);
 
     // The block's rows in the band, `ROW` neighbouring pixels each: lane l
-    // is pixel `rows[l / ROW] + l % ROW`. A block with every lane active is
-    // inside the band (spans end at its right edge), so its rows are read
-    // and written whole; otherwise only the active lanes are touched.
+    // is pixel `rows[l / ROW] + l % ROW`. Where both rows lie inside the
+    // band (always when every lane is active: spans end at the band's
+    // right edge), they are read and written whole, inactive lanes
+    // written back as they were; otherwise only the active lanes are
+    // touched.
     let row0 = (by - band.y0) as usize * band.width + bx as usize;
     let rows = [row0, row0 + band.width];
+    let whole =
+        active == FULL || (bx as usize + ROW <= band.width && rows[1] + ROW <= band.depth.len());
     let pixel = |l: usize| rows[l / ROW] + l % ROW;
     // Window z, only where the depth test reads it (without the test GL
     // writes no depth either).
@@ -124,11 +128,8 @@ pub(crate) fn block(
         .depth
         .map(|_| clamp(eval(&tri.z), F::splat(0.0), F::splat(1.0)));
     if let (Some((func, _)), Some(z)) = (fast.depth, z) {
-        let stored = if active == FULL {
-            let (top, bottom) = (&band.depth[rows[0]..][..ROW], &band.depth[rows[1]..][..ROW]);
-            F::new(std::array::from_fn(|l| {
-                if l < ROW { top[l] } else { bottom[l - ROW] }
-            }))
+        let stored = if whole {
+            F::new(load_rows(band.depth, rows))
         } else {
             F::new(std::array::from_fn(|l| {
                 if active & (1 << l) != 0 {
@@ -184,22 +185,53 @@ pub(crate) fn block(
         ];
     }
 
+    let lanes = lane_mask(active);
     if let (Some((_, true)), Some(z)) = (fast.depth, z) {
-        store(band.depth, rows, active, z.to_array());
+        let z = if whole && active != FULL {
+            float_mask(lanes).select(z, F::new(load_rows(band.depth, rows)))
+        } else {
+            z
+        };
+        store(band.depth, rows, active, whole, z.to_array());
     }
     // `target::to_unorm8`: clamped, scaled, rounded to nearest; packed as
     // the bytes R, G, B, A of a little-endian word.
     let unorm = |c: F| (glam_clamp(c, zero, F::splat(1.0)) * F::splat(255.0) + half).trunc_int();
     let [r, g, b, a] = color.map(unorm);
-    let words: [i32; LANES] = (r | (g << 8_u32) | (b << 16_u32) | (a << 24_u32)).to_array();
-    store(band.color, rows, active, words.map(i32::to_le_bytes));
+    let mut words = r | (g << 8_u32) | (b << 16_u32) | (a << 24_u32);
+    if whole && active != FULL {
+        let old = load_rows(band.color, rows).map(i32::from_le_bytes);
+        words = lanes.select(words, I::new(old));
+    }
+    store(
+        band.color,
+        rows,
+        active,
+        whole,
+        words.to_array().map(i32::to_le_bytes),
+    );
 }
 
-/// Writes the lanes of `values` that `active` holds to their pixels of
-/// `buffer` (lane l at `rows[l / ROW] + l % ROW`).
+/// The pixels of the block's two rows of `buffer`, in lane order.
 #[inline]
-fn store<T: Copy>(buffer: &mut [T], rows: [usize; 2], active: Mask, values: [T; LANES]) {
-    if active == FULL {
+fn load_rows<T: Copy>(buffer: &[T], rows: [usize; 2]) -> [T; LANES] {
+    let (top, bottom) = (&buffer[rows[0]..][..ROW], &buffer[rows[1]..][..ROW]);
+    std::array::from_fn(|l| if l < ROW { top[l] } else { bottom[l - ROW] })
+}
+
+/// Writes `values` to the block's pixels of `buffer` (lane l at
+/// `rows[l / ROW] + l % ROW`): both rows whole if `whole` (the inactive
+/// lanes must then hold what the buffer holds), else the lanes that
+/// `active` holds.
+#[inline]
+fn store<T: Copy>(
+    buffer: &mut [T],
+    rows: [usize; 2],
+    active: Mask,
+    whole: bool,
+    values: [T; LANES],
+) {
+    if whole {
         buffer[rows[0]..][..ROW].copy_from_slice(&values[..ROW]);
         buffer[rows[1]..][..ROW].copy_from_slice(&values[ROW..]);
     } else {
