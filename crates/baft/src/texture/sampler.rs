@@ -611,13 +611,13 @@ impl Sampler<'_> {
     }
 
     /// [`Sampler::sample_levels`] for the most common state, made for it:
-    /// REPEAT on both axes of power-of-two levels, LINEAR within each
-    /// level, every quad of the block reading the same level(s). The
-    /// channels the format makes known (`GREY`: R = G = B, `OPAQUE`:
-    /// alpha 1, see `Channels`) are not computed. Anything else goes to
-    /// the general code. The same arithmetic as `filter_lanes` and
-    /// `sample_levels_any`, so the same results. Not inlined: on its own
-    /// the compiler keeps its vectors in registers.
+    /// REPEAT on both axes of power-of-two levels, every quad of the block
+    /// reading the same level(s). The channels the format makes known
+    /// (`GREY`: R = G = B, `OPAQUE`: alpha 1, see `Channels`) are not
+    /// computed. Anything else goes to the general code. The same
+    /// arithmetic as `filter_lanes` and `sample_levels_any`, so the same
+    /// results. Not inlined: on its own the compiler keeps its vectors in
+    /// registers.
     #[inline(never)]
     fn repeat_pow2<const GREY: bool, const OPAQUE: bool>(
         &self,
@@ -629,14 +629,14 @@ impl Sampler<'_> {
         // REPEAT's wrap, the same at every level.
         let wrapped = || (s - s.floor(), t - t.floor());
         match choice {
-            Choice::One(d, true) if same(d) => {
+            Choice::One(d, linear) if same(d) => {
                 let (s, t) = wrapped();
-                self.bilinear_repeat_pow2::<GREY, OPAQUE>(&self.levels[d[0]], s, t)
+                self.level_repeat_pow2::<GREY, OPAQUE>(d[0], linear, s, t)
             }
-            Choice::Two(d, f, true) if same(d) => {
+            Choice::Two(d, f, linear) if same(d) => {
                 let (s, t) = wrapped();
-                let t1 = self.bilinear_repeat_pow2::<GREY, OPAQUE>(&self.levels[d[0]], s, t);
-                let t2 = self.bilinear_repeat_pow2::<GREY, OPAQUE>(&self.levels[d[0] + 1], s, t);
+                let t1 = self.level_repeat_pow2::<GREY, OPAQUE>(d[0], linear, s, t);
+                let t2 = self.level_repeat_pow2::<GREY, OPAQUE>(d[0] + 1, linear, s, t);
                 let r = t1[0] + (t2[0] - t1[0]) * f;
                 let [g, b] = if GREY {
                     [r; 2]
@@ -652,6 +652,49 @@ impl Sampler<'_> {
             }
             _ => self.sample_levels_any(s, t, choice),
         }
+    }
+
+    /// LINEAR or NEAREST within level `d`, for [`Sampler::repeat_pow2`].
+    #[inline(always)]
+    fn level_repeat_pow2<const GREY: bool, const OPAQUE: bool>(
+        &self,
+        d: usize,
+        linear: bool,
+        s: F,
+        t: F,
+    ) -> [F; 4] {
+        let level = &self.levels[d];
+        if linear {
+            self.bilinear_repeat_pow2::<GREY, OPAQUE>(level, s, t)
+        } else {
+            self.nearest_repeat_pow2::<GREY, OPAQUE>(level, s, t)
+        }
+    }
+
+    /// eq. 3.19 within `level` for coordinates `s`, `t` wrapped by REPEAT
+    /// (in [0, 1]), the level's sides powers of two.
+    #[inline(always)]
+    fn nearest_repeat_pow2<const GREY: bool, const OPAQUE: bool>(
+        &self,
+        level: &Level<'_>,
+        s: F,
+        t: F,
+    ) -> [F; 4] {
+        let i = nearest_index_lanes((s, s * F::splat(level.fwidth)));
+        let j = nearest_index_lanes((t, t * F::splat(level.fheight)));
+        let words = gather_level(level, (j << level.width.trailing_zeros()) + i);
+        let r = unpack_lanes(words, 0);
+        let [g, b] = if GREY {
+            [r; 2]
+        } else {
+            [unpack_lanes(words, 8), unpack_lanes(words, 16)]
+        };
+        let a = if OPAQUE {
+            F::splat(OPAQUE_ALPHA)
+        } else {
+            unpack_lanes(words, 24)
+        };
+        [r, g, b, a]
     }
 
     /// eq. 3.22–3.23 within `level` for coordinates `s`, `t` wrapped by
@@ -1076,10 +1119,15 @@ pub(crate) fn log2(x: f32) -> f32 {
     }
     // log2 m = (2 / ln 2)·atanh f, f = (m − 1)/(m + 1): the odd series to
     // f⁹ (the next term is below 10⁻¹⁰).
+    // Evaluated in two halves (Estrin's scheme) rather than one chain:
+    // the same terms, a shorter wait for the result.
     let f = (m - 1.0) / (m + 1.0);
     let f2 = f * f;
+    let f4 = f2 * f2;
     const K: f32 = 2.0 * std::f32::consts::LOG2_E;
-    let series = f * (K + f2 * (K / 3.0 + f2 * (K / 5.0 + f2 * (K / 7.0 + f2 * (K / 9.0)))));
+    let low = K + f2 * (K / 3.0);
+    let high = (K / 5.0 + f2 * (K / 7.0)) + f4 * (K / 9.0);
+    let series = f * (low + f4 * high);
     e as f32 + series
 }
 
@@ -1112,10 +1160,12 @@ pub(crate) fn log2_lanes(x: F) -> F {
     let one = F::splat(1.0);
     let f = (m - one) / (m + one);
     let f2 = f * f;
+    let f4 = f2 * f2;
     const K: f32 = 2.0 * std::f32::consts::LOG2_E;
     let k = |c: f32| F::splat(c);
-    let series =
-        f * (k(K) + f2 * (k(K / 3.0) + f2 * (k(K / 5.0) + f2 * (k(K / 7.0) + f2 * k(K / 9.0)))));
+    let low = k(K) + f2 * k(K / 3.0);
+    let high = (k(K / 5.0) + f2 * k(K / 7.0)) + f4 * k(K / 9.0);
+    let series = f * (low + f4 * high);
     special.select(special_value, e.round_float() + series)
 }
 
