@@ -41,7 +41,7 @@ pub use target::{MAX_TARGET_PIXELS, MAX_TARGET_SIZE, Target, check_size};
 pub use vertex::Vertex;
 
 use std::ops::Range;
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use glam::Vec4;
@@ -81,7 +81,20 @@ impl Clear {
 struct Draw {
     state: DrawState,
     primitive: Primitive,
+    /// The draw's vertices' indices among the frame's processed vertices.
     vertices: Range<usize>,
+    /// Where they are read from.
+    source: Source,
+}
+
+/// Where a draw's vertices are kept.
+#[derive(Clone, Debug)]
+enum Source {
+    /// In the frame's own vertices, from this index.
+    Copied(usize),
+    /// In memory the frame shares with its recorder (a scene's meshes):
+    /// recording them copies nothing.
+    Shared(Arc<[Vertex]>),
 }
 
 /// A recorded command, in the order it was issued.
@@ -101,7 +114,10 @@ pub struct Frame {
     /// recording the next frame reuses their memory.
     draws: Vec<Draw>,
     used: usize,
+    /// The copied draws' vertices.
     vertices: Vec<Vertex>,
+    /// Every draw's vertices, copied or shared.
+    total: usize,
 }
 
 /// Counts of what a frame holds.
@@ -122,6 +138,7 @@ impl Frame {
             draws: Vec::new(),
             used: 0,
             vertices: Vec::new(),
+            total: 0,
         })
     }
 
@@ -137,6 +154,11 @@ impl Frame {
         (self.width, self.height) = (width, height);
         self.commands.clear();
         self.vertices.clear();
+        self.total = 0;
+        for draw in &mut self.draws[..self.used] {
+            // Shared vertices are let go of (their owner keeps them).
+            draw.source = Source::Copied(0);
+        }
         self.used = 0;
         Ok(())
     }
@@ -152,7 +174,7 @@ impl Frame {
     pub fn stats(&self) -> FrameStats {
         FrameStats {
             draws: self.used,
-            vertices: self.vertices.len(),
+            vertices: self.total,
         }
     }
 
@@ -171,22 +193,61 @@ impl Frame {
         }
         let start = self.vertices.len();
         self.vertices.extend_from_slice(vertices);
-        let range = start..self.vertices.len();
+        self.push_draw(state, primitive, vertices.len(), Source::Copied(start));
+    }
+
+    /// [`Frame::draw`] of vertices the frame shares rather than copies
+    /// (a mesh drawn frame after frame: recording it costs the same for
+    /// 3 vertices or 300,000).
+    pub fn draw_shared(
+        &mut self,
+        state: &DrawState,
+        primitive: Primitive,
+        vertices: &Arc<[Vertex]>,
+    ) {
+        if vertex::triangle_count(primitive, vertices.len()) == 0 {
+            return;
+        }
+        self.push_draw(
+            state,
+            primitive,
+            vertices.len(),
+            Source::Shared(Arc::clone(vertices)),
+        );
+    }
+
+    fn push_draw(&mut self, state: &DrawState, primitive: Primitive, n: usize, source: Source) {
+        let range = self.total..self.total + n;
+        self.total += n;
         if let Some(slot) = self.draws.get_mut(self.used) {
             // `clone_from` reuses the slot's allocations (texture units,
             // lights) where it can.
             slot.state.clone_from(state);
             slot.primitive = primitive;
             slot.vertices = range;
+            slot.source = source;
         } else {
             self.draws.push(Draw {
                 state: state.clone(),
                 primitive,
                 vertices: range,
+                source,
             });
         }
         self.commands.push(Command::Draw(self.used));
         self.used += 1;
+    }
+
+    /// Vertices `range` (indices among the processed vertices) of `draw`.
+    fn vertices_of<'a>(&'a self, draw: &'a Draw, range: Range<usize>) -> &'a [Vertex] {
+        let (lo, hi) = (
+            range.start - draw.vertices.start,
+            range.end - draw.vertices.start,
+        );
+        match &draw.source {
+            Source::Copied(start) => &self.vertices[start + lo..start + hi],
+            Source::Shared(vertices) => &vertices[lo..hi],
+        }
     }
 
     fn live_draws(&self) -> &[Draw] {
@@ -399,7 +460,7 @@ impl Renderer {
 /// The vertex stage over every draw's vertices, in parallel chunks.
 fn process_vertices(frame: &Frame, processed: &mut Vec<ClipVertex>) {
     let draws = frame.live_draws();
-    processed.resize(frame.vertices.len(), ClipVertex::ZERO);
+    processed.resize(frame.total, ClipVertex::ZERO);
     processed
         .par_chunks_mut(VERTEX_CHUNK)
         .enumerate()
@@ -417,7 +478,7 @@ fn process_vertices(frame: &Frame, processed: &mut Vec<ClipVertex>) {
                 let hi = draw.vertices.end.min(chunk.end);
                 for (o, v) in out[lo - first..hi - first]
                     .iter_mut()
-                    .zip(&frame.vertices[lo..hi])
+                    .zip(frame.vertices_of(draw, lo..hi))
                 {
                     stage.run_into(v, o);
                 }

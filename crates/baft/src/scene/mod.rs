@@ -340,7 +340,8 @@ pub struct ObjectDraw {
     pub texture: Option<SceneTexture>,
     /// A material of its own (from a model file), instead of the object's.
     pub material: Option<Material>,
-    pub vertices: Vec<Vertex>,
+    /// Shared with the frames that draw it, which copy none of it.
+    pub vertices: Arc<[Vertex]>,
 }
 
 /// How to render a scene: the size (or the scene's own), when, and what an
@@ -943,7 +944,7 @@ impl Scene {
                         draw.vertices.iter().map(|x| x.color(color)).collect();
                     frame.draw(&state, draw.primitive, &vertices);
                 }
-                None => frame.draw(&state, draw.primitive, &draw.vertices),
+                None => frame.draw_shared(&state, draw.primitive, &draw.vertices),
             }
         }
         Ok(())
@@ -1138,7 +1139,7 @@ impl Scene {
         for object in &self.objects {
             let m = compose(&object.transform, frame)?;
             for d in &object.draws {
-                for vx in &d.vertices {
+                for vx in d.vertices.iter() {
                     let p = m * vx.position;
                     if p.w != 0.0 {
                         let p = p.truncate() / p.w;

@@ -1672,10 +1672,12 @@ impl Resolver<'_> {
         if !units.is_empty() {
             // Units without texgen read the object's one set of coordinates.
             for d in &mut draws {
-                for v in &mut d.vertices {
+                let mut vertices = d.vertices.to_vec();
+                for v in &mut vertices {
                     let tc = v.texcoords[0];
                     v.texcoords.iter_mut().skip(1).for_each(|t| *t = tc);
                 }
+                d.vertices = vertices.into();
             }
         }
         Ok(Object {
@@ -1842,7 +1844,7 @@ impl Resolver<'_> {
                 primitive: Primitive::Triangles,
                 texture,
                 material: file_material.filter(|_| !own_material).map(material_of),
-                vertices,
+                vertices: vertices.into(),
             });
         }
         Ok(draws)
@@ -2196,7 +2198,7 @@ impl Resolver<'_> {
             primitive,
             texture,
             material: None,
-            vertices,
+            vertices: vertices.into(),
         })
     }
 }
