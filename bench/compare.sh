@@ -21,6 +21,8 @@
 #                triangles 60, spot 80: about a second or more for llvmpipe, a few for baft]
 #   SIZE         WxH [1920x1080]
 #   CHECK_FRAME  the frame whose pictures are compared [10]; CHECK_FRAME=none skips it
+#   SCALING_SCENE  the scene whose 1 -> 2 thread speed-up is measured, in pairs of runs [cube];
+#                none skips it
 #   BAFT         the baft executable [target/release/baft, built first]; given, nothing
 #                is built; BAFT=none runs llvmpipe only
 set -euo pipefail
@@ -145,3 +147,27 @@ echo
 echo "== frames/s at $SIZE, medians of $RUNS runs (ratio = baft / llvmpipe); load now $(cut -d' ' -f1-3 /proc/loadavg)"
 printf '%-10s %7s %14s %11s %14s %8s\n' scene threads LP_NUM_THREADS baft llvmpipe ratio
 printf '%s\n' "${RESULTS[@]}"
+
+# ---------------------------------------------------------------------------
+# thread scaling
+# ---------------------------------------------------------------------------
+# 1 -> 2 threads on SCALING_SCENE, measured in pairs run back to back (1 thread,
+# then 2), so that each ratio compares runs of the same moment of a machine
+# whose speed drifts; the median of the pairs' ratios. llvmpipe's own, alike.
+SCALING_SCENE=${SCALING_SCENE:-cube}
+if [[ $SCALING_SCENE != none && $BAFT != none ]]; then
+    frames=${FRAMES:-$(default_frames "$SCALING_SCENE")}
+    b=() g=()
+    for ((r = 1; r <= RUNS; r++)); do
+        one=$(frames_per_second "$("$BAFT" bench "$HERE/scenes/$SCALING_SCENE.toml" --size "$SIZE" --frames "$frames" --threads 1)")
+        two=$(frames_per_second "$("$BAFT" bench "$HERE/scenes/$SCALING_SCENE.toml" --size "$SIZE" --frames "$frames" --threads 2)")
+        b+=("$(awk -v a="$two" -v b="$one" 'BEGIN { printf "%.2f", a / b }')")
+        one=$(frames_per_second "$(LP_NUM_THREADS=0 "$GL" "$SCALING_SCENE" --size "$SIZE" --frames "$frames")")
+        two=$(frames_per_second "$(LP_NUM_THREADS=2 "$GL" "$SCALING_SCENE" --size "$SIZE" --frames "$frames")")
+        g+=("$(awk -v a="$two" -v b="$one" 'BEGIN { printf "%.2f", a / b }')")
+    done
+    echo
+    echo "== 1 -> 2 threads on $SCALING_SCENE at $SIZE: frames/s with 2 over frames/s with 1, $RUNS pairs run back to back"
+    echo "baft:     $(median "${b[@]}")   (pairs: ${b[*]})"
+    echo "llvmpipe: $(median "${g[@]}")   (pairs: ${g[*]}; LP_NUM_THREADS=2 over 0)"
+fi
