@@ -22,10 +22,10 @@ use super::setup::{Plane, Triangle};
 use super::state::{CompareFunc, TexEnvMode};
 use super::vertex::COLOR;
 use crate::lanes::{
-    F, FULL, I, LANE_DX, LANE_DY, LANES, Mask, ROW, clamp, float_mask, glam_clamp, lane_mask, quad,
-    quad_origin,
+    F, FULL, I, LANE_DX, LANE_DY, LANES, Mask, QUADS, ROW, clamp, float_mask, glam_clamp,
+    lane_mask, quad,
 };
-use crate::texture::{Format, Sampler};
+use crate::texture::Format;
 
 /// A draw's fragment state as the fast path runs it.
 pub(crate) struct FastPath {
@@ -102,14 +102,13 @@ pub(crate) fn block(
     bx: i32,
     by: i32,
     mut active: Mask,
+    lambda: F,
 ) {
     let xs = I::splat(bx) + I::new(LANE_DX);
     let ys = I::splat(by) + I::new(LANE_DY);
-    // `setup::eval`, lane by lane: a + (x + ½ − x0)·dx + (y + ½ − y0)·dy.
+    let (fx, fy) = offsets(tri, xs, ys);
+    let eval = |p: &Plane| eval(p, fx, fy);
     let half = F::splat(0.5);
-    let fx = (xs.round_float() + half) - F::splat(tri.origin.0);
-    let fy = (ys.round_float() + half) - F::splat(tri.origin.1);
-    let eval = |p: &Plane| F::splat(p.a) + fx * F::splat(p.dx) + fy * F::splat(p.dy);
 
     // The block's rows in the band, `ROW` neighbouring pixels each: lane l
     // is pixel `rows[l / ROW] + l % ROW`. Where both rows lie inside the
@@ -147,11 +146,7 @@ pub(crate) fn block(
 
     // Perspective-correct varyings: plane(v/w) · w, flat ones as they are.
     let w = F::splat(1.0) / eval(&tri.inv_w);
-    let flat = usize::from(tri.flat);
-    let var = |i: usize| {
-        let e = eval(&planes[i]);
-        if i < flat { e } else { e * w }
-    };
+    let var = |i: usize| varying(tri, planes, i, fx, fy, w);
     let zero = F::splat(0.0);
     let rgb = |at: usize| [var(at), var(at + 1), var(at + 2)];
     let [r, g, b] = if fast.rgb { rgb(COLOR) } else { [zero; 3] };
@@ -162,15 +157,7 @@ pub(crate) fn block(
         let Lookup::TwoD(sampler) = &unit.lookup else {
             unreachable!("the fast path samples 2-D textures")
         };
-        let at = unit.coords;
-        let (s, t, q) = (var(at), var(at + 1), var(at + 3));
-        let inv_q = F::splat(1.0) / q;
-        let (s, t) = (s * inv_q, t * inv_q);
-        let lambda = if unit.needs_lod {
-            lods(sampler, s, t)
-        } else {
-            zero
-        };
+        let (s, t) = coords(unit, &var);
         let texel = sampler.sample_lanes(s, t, lambda, active);
         color = tex_env_lanes(unit, color, texel);
     }
@@ -259,21 +246,68 @@ fn depth_passes(func: CompareFunc, z: F, stored: F) -> Mask {
     pass.to_bitmask() as Mask
 }
 
-/// λ of the block's quads, as `Unit::lod` computes it from each quad's
-/// first three pixels (`s`, `t` divided by q), in every lane of the quad.
+/// The offsets of pixels (`xs`, `ys`) from `tri`'s origin, at their
+/// centres, as `setup::eval` takes them.
+#[inline(always)]
+fn offsets(tri: &Triangle, xs: I, ys: I) -> (F, F) {
+    let half = F::splat(0.5);
+    let fx = (xs.round_float() + half) - F::splat(tri.origin.0);
+    let fy = (ys.round_float() + half) - F::splat(tri.origin.1);
+    (fx, fy)
+}
+
+/// `setup::eval`, lane by lane: a + (x + ½ − x0)·dx + (y + ½ − y0)·dy.
+#[inline(always)]
+fn eval(p: &Plane, fx: F, fy: F) -> F {
+    F::splat(p.a) + fx * F::splat(p.dx) + fy * F::splat(p.dy)
+}
+
+/// Varying `i` at the pixels (`fx`, `fy`), whose `w` is given:
+/// perspective-correct, plane(v/w) · w, or as it is if flat.
+#[inline(always)]
+fn varying(tri: &Triangle, planes: &[Plane], i: usize, fx: F, fy: F, w: F) -> F {
+    let e = eval(&planes[i], fx, fy);
+    if i < usize::from(tri.flat) { e } else { e * w }
+}
+
+/// A 2-D unit's (s/q, t/q) from the varyings `var`, divided as
+/// `Unit::sample` divides them.
+#[inline(always)]
+fn coords(unit: &Unit<'_>, var: &impl Fn(usize) -> F) -> (F, F) {
+    let at = unit.coords;
+    let inv_q = F::splat(1.0) / var(at + 3);
+    (var(at) * inv_q, var(at + 1) * inv_q)
+}
+
+/// The quads of a chunk's row of blocks: [`lods`] computes their λ at once.
+pub(crate) const CHUNK_QUADS: usize = LANES;
+
+/// λ of the `CHUNK_QUADS` quads side by side from column `x` (even), rows
+/// `y` and `y + 1`, as `Unit::lod` computes it from each quad's first
+/// three pixels: lane k for the quad at `x + 2k`. One logarithm for a
+/// whole row of a chunk's blocks, rather than one per block, and known
+/// before the blocks are shaded.
 #[inline]
-fn lods(sampler: &Sampler<'_>, s: F, t: F) -> F {
-    let (s, t) = (s.to_array(), t.to_array());
-    // Each lane's quad's top-left, top-right or bottom-left pixel.
-    let at =
-        |v: &[f32; LANES], d: usize| F::new(std::array::from_fn(|l| v[quad_origin(quad(l)) + d]));
-    let (s0, t0) = (at(&s, 0), at(&t, 0));
-    sampler.lod_lanes(
-        at(&s, 1) - s0,
-        at(&t, 1) - t0,
-        at(&s, ROW) - s0,
-        at(&t, ROW) - t0,
-    )
+pub(crate) fn lods(tri: &Triangle, unit: &Unit<'_>, planes: &[Plane], x: i32, y: i32) -> F {
+    let Lookup::TwoD(sampler) = &unit.lookup else {
+        unreachable!("the fast path samples 2-D textures")
+    };
+    let origins = I::splat(x) + I::new(std::array::from_fn(|k| 2 * k as i32));
+    // The quads' top-left, top-right and bottom-left pixels.
+    let at = |dx: i32, dy: i32| {
+        let (fx, fy) = offsets(tri, origins + I::splat(dx), I::splat(y + dy));
+        let w = F::splat(1.0) / eval(&tri.inv_w, fx, fy);
+        coords(unit, &|i| varying(tri, planes, i, fx, fy, w))
+    };
+    let ((s0, t0), (sx, tx), (sy, ty)) = (at(0, 0), at(1, 0), at(0, 1));
+    sampler.lod_lanes(sx - s0, tx - t0, sy - s0, ty - t0)
+}
+
+/// The lanes of block `j` of a chunk's row (quads `QUADS·j ..`) from the
+/// row's λ per quad, `lods`.
+#[inline]
+pub(crate) fn block_lods(lods: &[f32; CHUNK_QUADS], j: usize) -> F {
+    F::new(std::array::from_fn(|l| lods[QUADS * j + quad(l)]))
 }
 
 /// `fragment::tex_env` lane by lane.

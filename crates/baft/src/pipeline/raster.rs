@@ -114,6 +114,10 @@ const CHUNK: i32 = 16;
 /// The width of a fast-path block.
 const ROW: i32 = crate::lanes::ROW as i32;
 const _: () = assert!(CHUNK % ROW == 0, "blocks tile chunks");
+const _: () = assert!(
+    CHUNK as usize / 2 == super::fast::CHUNK_QUADS,
+    "one λ vector covers a row of a chunk's quads"
+);
 
 /// [`triangle`] for draws on the fast path: blocks of pixels (see `fast`), the band walked in chunks of [`CHUNK`] columns. Pixels of one
 /// triangle are independent of each other, so the order changes nothing.
@@ -148,14 +152,25 @@ fn fast_blocks(
         for (p, pair) in spans.iter().enumerate().take(pairs) {
             let a = pair[0].0.min(pair[1].0).max(cx);
             let b = pair[0].1.max(pair[1].1).min(cx + CHUNK);
+            if a >= b {
+                continue;
+            }
+            let by = top + 2 * p as i32;
+            // λ for every quad of this row of the chunk at once.
+            let lods = match shader.units.first() {
+                Some(unit) if unit.needs_lod => {
+                    super::fast::lods(tri, unit, planes, cx, by).to_array()
+                }
+                _ => [0.0; super::fast::CHUNK_QUADS],
+            };
             // Blocks at multiples of their width (chunks are too), so that
             // no block straddles two chunks.
             let mut bx = a & !(ROW - 1);
             while bx < b {
                 let mask = super::fast::block_mask(bx, *pair);
                 if mask != 0 {
-                    let by = top + 2 * p as i32;
-                    super::fast::block(tri, shader, fast, planes, band, bx, by, mask);
+                    let lambda = super::fast::block_lods(&lods, ((bx - cx) / ROW) as usize);
+                    super::fast::block(tri, shader, fast, planes, band, bx, by, mask, lambda);
                 }
                 bx += ROW;
             }
