@@ -70,7 +70,7 @@ pub fn run(args: Args) -> baft::Result<()> {
             &mut target,
         )?;
         let t = Instant::now();
-        target.write_rgb8(&mut image);
+        renderer.write_rgb8(&target, &mut image);
         resolve += t.elapsed();
     }
     let wall = began.elapsed() - resolve;

@@ -457,6 +457,21 @@ impl Renderer {
     }
 }
 
+impl Renderer {
+    /// [`Target::write_rgb8`] on this renderer's threads, a band of rows
+    /// each (the same bytes).
+    pub fn write_rgb8(&self, target: &Target, out: &mut Vec<u8>) {
+        let pixels = target.pixels();
+        out.resize(pixels.len() * 3, 0);
+        let band = target.width() as usize * BAND as usize;
+        self.pool.install(|| {
+            out.par_chunks_mut(band * 3)
+                .zip(pixels.par_chunks(band))
+                .for_each(|(out, pixels)| target::rgb8(pixels, out));
+        });
+    }
+}
+
 /// The vertex stage over every draw's vertices, in parallel chunks.
 fn process_vertices(frame: &Frame, processed: &mut Vec<ClipVertex>) {
     let draws = frame.live_draws();

@@ -127,9 +127,34 @@ impl Target {
     /// reusing its memory), top row first.
     pub fn write_rgb8(&self, out: &mut Vec<u8>) {
         out.resize(self.color.len() * 3, 0);
-        for (rgb, p) in out.chunks_exact_mut(3).zip(&self.color) {
-            rgb.copy_from_slice(&p[..3]);
+        rgb8(&self.color, out);
+    }
+}
+
+/// RGBA `pixels` as RGB bytes into `out` (three bytes per pixel): four
+/// pixels at a time as three 32-bit words, which is several times faster
+/// than copying three bytes a pixel.
+pub(crate) fn rgb8(pixels: &[[u8; 4]], out: &mut [u8]) {
+    debug_assert_eq!(out.len(), pixels.len() * 3);
+    let mut quads = pixels.chunks_exact(4);
+    let mut outs = out.chunks_exact_mut(12);
+    for (p, o) in (&mut quads).zip(&mut outs) {
+        let [a, b, c, d] = [0, 1, 2, 3].map(|k| u32::from_le_bytes(p[k]));
+        let words = [
+            (a & 0x00ff_ffff) | (b << 24),
+            ((b >> 8) & 0xffff) | (c << 16),
+            ((c >> 16) & 0xff) | (d << 8),
+        ];
+        for (k, w) in words.iter().enumerate() {
+            o[4 * k..4 * k + 4].copy_from_slice(&w.to_le_bytes());
         }
+    }
+    for (p, o) in quads
+        .remainder()
+        .iter()
+        .zip(outs.into_remainder().chunks_exact_mut(3))
+    {
+        o.copy_from_slice(&p[..3]);
     }
 }
 
@@ -155,6 +180,25 @@ pub fn check_size(width: u32, height: u32) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn rgb_bytes_are_the_pixels_without_alpha() {
+        let mut x = 12345u32;
+        for n in 0..14 {
+            let pixels: Vec<[u8; 4]> = (0..n)
+                .map(|_| {
+                    x ^= x << 13;
+                    x ^= x >> 17;
+                    x ^= x << 5;
+                    x.to_le_bytes()
+                })
+                .collect();
+            let mut out = vec![0u8; n * 3];
+            rgb8(&pixels, &mut out);
+            let want: Vec<u8> = pixels.iter().flat_map(|p| [p[0], p[1], p[2]]).collect();
+            assert_eq!(out, want, "{n} pixels");
+        }
+    }
 
     #[test]
     fn conversion_rounds_to_nearest() {
