@@ -41,4 +41,4 @@ for scene in quad_fakesphere cube_t0 floor_nearest floor_linear floor_mipmap flo
   render "examples/reference/$scene.toml" -o "$out/reference-$scene.png"
 done
 # The speed chart is drawn from a saved run of bench/compare.sh (it is not rendered by baft).
-python3 bench/chart.py bench/results/2026-12-13.txt "$out/speed.png"; echo "  $out/speed.png"
+python3 bench/chart.py bench/results/2026-12-13b.txt "$out/speed.png"; echo "  $out/speed.png"
