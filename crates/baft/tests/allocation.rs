@@ -2,7 +2,9 @@
 //! and a [`Renderer`] have grown to a frame's size, recording the same
 //! draws again (new matrices, new poses) and rendering them does not touch
 //! the heap — vertex processing, clipping, setup, binning, the shaders and
-//! samplers prepared per draw, rasterization, on every thread.
+//! samplers prepared per draw, rasterization, on every thread; a shared
+//! mesh (`Frame::draw_shared`) and the RGB resolve (`Renderer::write_rgb8`)
+//! included.
 //!
 //! The global allocator of this test binary counts every allocation and
 //! reallocation; the file holds a single test, so that nothing else runs
@@ -134,14 +136,17 @@ fn frame_k(
     frame: &mut Frame,
     target: &mut Target,
     states: &[DrawState; 3],
-    (fan, quad): (&[Vertex], &[Vertex]),
+    (fan, quad, shared): (&[Vertex], &[Vertex], &Arc<[Vertex]>),
+    image: &mut Vec<u8>,
 ) {
     frame.reset(W, H).unwrap();
     frame.clear(Clear::color_and_depth(Vec4::new(0.1, 0.2, 0.3, 1.0), 1.0));
     frame.draw(&states[0], Primitive::Quads, quad);
     frame.draw(&states[1], Primitive::Triangles, fan);
-    frame.draw(&states[2], Primitive::Triangles, fan);
+    // A mesh shared with the frame, as a scene's are.
+    frame.draw_shared(&states[2], Primitive::Triangles, shared);
     renderer.render(frame, target).unwrap();
+    renderer.write_rgb8(target, image);
 }
 
 #[test]
@@ -152,6 +157,8 @@ fn steady_state_frames_allocate_nothing() {
     let image = TexImage::new(64, 64, texels).unwrap();
     let texture = Arc::new(Texture::new(Format::Rgb, image).with_box_mipmaps());
     let (fan, quad) = vertices();
+    let shared: Arc<[Vertex]> = fan.clone().into();
+    let mut image = Vec::new();
     // The states are made before counting: they are the application's.
     let all: Vec<[DrawState; 3]> = (0..8).map(|k| states(&texture, k)).collect();
     for threads in [1, 2] {
@@ -162,11 +169,25 @@ fn steady_state_frames_allocate_nothing() {
         // (bins and triangle lists hold as many as the busiest pose makes);
         // a second pass over them must then allocate nothing.
         for states in &all {
-            frame_k(&renderer, &mut frame, &mut target, states, (&fan, &quad));
+            frame_k(
+                &renderer,
+                &mut frame,
+                &mut target,
+                states,
+                (&fan, &quad, &shared),
+                &mut image,
+            );
         }
         let before = ALLOCATIONS.load(Ordering::Relaxed);
         for states in &all {
-            frame_k(&renderer, &mut frame, &mut target, states, (&fan, &quad));
+            frame_k(
+                &renderer,
+                &mut frame,
+                &mut target,
+                states,
+                (&fan, &quad, &shared),
+                &mut image,
+            );
         }
         let n = ALLOCATIONS.load(Ordering::Relaxed) - before;
         assert_eq!(n, 0, "{n} allocations in 8 frames on {threads} threads");
