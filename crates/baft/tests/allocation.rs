@@ -165,30 +165,24 @@ fn steady_state_frames_allocate_nothing() {
         let renderer = Renderer::new(threads).unwrap();
         let mut frame = Frame::new(W, H).unwrap();
         let mut target = Target::new(W, H).unwrap();
+        let mut all_poses = |frame: &mut Frame, target: &mut Target| {
+            for states in &all {
+                frame_k(
+                    &renderer,
+                    frame,
+                    target,
+                    states,
+                    (&fan, &quad, &shared),
+                    &mut image,
+                );
+            }
+        };
         // A first pass grows the working memory to what these poses need
         // (bins and triangle lists hold as many as the busiest pose makes);
         // a second pass over them must then allocate nothing.
-        for states in &all {
-            frame_k(
-                &renderer,
-                &mut frame,
-                &mut target,
-                states,
-                (&fan, &quad, &shared),
-                &mut image,
-            );
-        }
+        all_poses(&mut frame, &mut target);
         let before = ALLOCATIONS.load(Ordering::Relaxed);
-        for states in &all {
-            frame_k(
-                &renderer,
-                &mut frame,
-                &mut target,
-                states,
-                (&fan, &quad, &shared),
-                &mut image,
-            );
-        }
+        all_poses(&mut frame, &mut target);
         let n = ALLOCATIONS.load(Ordering::Relaxed) - before;
         assert_eq!(n, 0, "{n} allocations in 8 frames on {threads} threads");
         // Something was drawn (the frames were not empty by mistake).

@@ -683,18 +683,7 @@ impl Sampler<'_> {
         let i = nearest_index_lanes((s, s * F::splat(level.fwidth)));
         let j = nearest_index_lanes((t, t * F::splat(level.fheight)));
         let words = gather_level(level, (j << level.width.trailing_zeros()) + i);
-        let r = unpack_lanes(words, 0);
-        let [g, b] = if GREY {
-            [r; 2]
-        } else {
-            [unpack_lanes(words, 8), unpack_lanes(words, 16)]
-        };
-        let a = if OPAQUE {
-            F::splat(OPAQUE_ALPHA)
-        } else {
-            unpack_lanes(words, 24)
-        };
-        [r, g, b, a]
+        rgba::<GREY, OPAQUE>(|shift| unpack_lanes(words, shift))
     }
 
     /// eq. 3.22–3.23 within `level` for coordinates `s`, `t` wrapped by
@@ -730,18 +719,7 @@ impl Sampler<'_> {
             let top = t01 + (t11 - t01) * alpha;
             bottom + (top - bottom) * beta
         };
-        let r = channel(0);
-        let [g, b] = if GREY {
-            [r; 2]
-        } else {
-            [channel(8), channel(16)]
-        };
-        let a = if OPAQUE {
-            F::splat(OPAQUE_ALPHA)
-        } else {
-            channel(24)
-        };
-        [r, g, b, a]
+        rgba::<GREY, OPAQUE>(channel)
     }
 
     /// NEAREST or LINEAR within level `d[k]` for quad `k`.
@@ -951,6 +929,25 @@ fn gather8(quads: &[&Level<'_>; QUADS], one: bool, lanes: &[i32; 8]) -> [i32; 8]
         let _ = one;
         std::array::from_fn(|l| i32::from_le_bytes(quads[quad(l)].texels[lanes[l] as usize]))
     }
+}
+
+/// Red, green, blue and alpha from `channel(shift)`, the channel at bit
+/// `shift` of the texels' words, skipping those the format makes known
+/// (see `Channels`): `GREY`, green and blue are red; `OPAQUE`, alpha is 1.
+#[inline(always)]
+fn rgba<const GREY: bool, const OPAQUE: bool>(channel: impl Fn(u32) -> F) -> [F; 4] {
+    let r = channel(0);
+    let [g, b] = if GREY {
+        [r; 2]
+    } else {
+        [channel(8), channel(16)]
+    };
+    let a = if OPAQUE {
+        F::splat(OPAQUE_ALPHA)
+    } else {
+        channel(24)
+    };
+    [r, g, b, a]
 }
 
 /// The channel at bit `shift` of RGBA words, in [0, 1]: `texel_to_vec4`
