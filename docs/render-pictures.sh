@@ -32,6 +32,8 @@ render examples/reflection-vs-texture.toml --frame 40 -o "$out/reflection-vs-tex
 render examples/shadows.toml -o "$out/shadows.png"
 render examples/shadows.toml --view shadow-map=0 -o "$out/shadows-buffer-spot.png"
 render examples/shadow-acne.toml -o "$out/shadow-acne-bias.png"
+render examples/reference/floor_mandrill_mipmap.toml --view uv -o "$out/view-uv.png"
+render examples/reference/floor_mandrill_mipmap.toml --view mip -o "$out/view-mip.png"
 # The same scene without depth bias, to show the acne it prevents.
 mkdir -p target/pictures
 sed 's/bias = \[1.5, 2.0\]/bias = [0.0, 0.0]/' examples/shadow-acne.toml > examples/.acne-no-bias.toml

@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use baft::Renderer;
+use baft::pipeline::FragmentView;
 use baft::scene::{RenderOptions, Scene};
 
 use crate::{finite, parse_size};
@@ -26,9 +27,10 @@ pub struct Args {
     /// Worker threads (0: one per core). The image is the same for any number.
     #[arg(long, value_name = "N", default_value_t = 0)]
     threads: usize,
-    /// Write a view of one stage instead of the picture: `shadow-map[=N]`, the
-    /// depth buffer of the N-th shadowed light (0 if not given), near black,
-    /// far white.
+    /// Write a view of one stage instead of the picture: `uv` (texture
+    /// coordinates' fractions as red and green), `mip` (the mip level each
+    /// pixel reads, as colour bands), `shadow-map[=N]` (the depth buffer of
+    /// the N-th shadowed light, 0 if not given, near black, far white).
     #[arg(long, value_name = "VIEW")]
     view: Option<String>,
 }
@@ -52,32 +54,54 @@ pub fn run(args: Args) -> baft::Result<()> {
         (None, None) => 0.0,
     };
     let renderer = Renderer::new(args.threads)?;
-    let options = RenderOptions {
+    let mut options = RenderOptions {
         size: args.size,
         frame,
         ..RenderOptions::default()
     };
     if let Some(view) = &args.view {
         let (name, arg) = view.split_once('=').unwrap_or((view.as_str(), ""));
-        return match name {
-            "shadow-map" => {
-                let light = if arg.is_empty() {
-                    0
-                } else {
-                    arg.parse::<usize>().map_err(|_| {
-                        baft::Error::Parameter(format!(
-                            "--view shadow-map={arg}: the light is a number, the index of a shadowed light"
-                        ))
-                    })?
-                };
-                let picture = scene.shadow_map_view(light, &options, &renderer)?;
-                baft::output::save_png_image(&picture, &args.output)
+        if let Some(fragment_view) = FragmentView::parse(name) {
+            if !arg.is_empty() {
+                return Err(baft::Error::Parameter(format!(
+                    "--view {view}: the {name} view takes no argument"
+                )));
             }
-            other => Err(baft::Error::Parameter(format!(
-                "unknown view `{other}`; the views are: shadow-map[=LIGHT]"
-            ))),
-        };
+            options.view = Some(fragment_view);
+        } else {
+            return shadow_map_or_unknown(&scene, &options, &renderer, view, &args.output);
+        }
     }
     let target = scene.render(&options, &renderer)?;
     baft::output::save_png(&target, &args.output)
+}
+
+/// `--view shadow-map[=LIGHT]`, or the error of a view baft does not have.
+fn shadow_map_or_unknown(
+    scene: &Scene,
+    options: &RenderOptions,
+    renderer: &Renderer,
+    view: &str,
+    output: &std::path::Path,
+) -> baft::Result<()> {
+    let (name, arg) = view.split_once('=').unwrap_or((view, ""));
+    match name {
+        "shadow-map" => {
+            let light = if arg.is_empty() {
+                0
+            } else {
+                arg.parse::<usize>().map_err(|_| {
+                    baft::Error::Parameter(format!(
+                        "--view shadow-map={arg}: the light is a number, the index of a shadowed light"
+                    ))
+                })?
+            };
+            let picture = scene.shadow_map_view(light, options, renderer)?;
+            baft::output::save_png_image(&picture, output)
+        }
+        other => Err(baft::Error::Parameter(format!(
+            "unknown view `{other}`; the views are: {}, shadow-map[=LIGHT]",
+            FragmentView::NAMES.join(", ")
+        ))),
+    }
 }

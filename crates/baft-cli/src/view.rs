@@ -359,6 +359,7 @@ impl Viewer {
             spin: self.state.angles,
             zoom: self.state.zoom,
             textures: self.state.textures,
+            view: None,
         }
     }
 

@@ -486,7 +486,46 @@ fn the_shadow_map_view_writes_the_lights_depth_buffer() {
     assert!(msg.contains("no shadow map 3"), "{msg}");
     let msg = case.fails(&["--view", "normals"]);
     assert!(
-        msg.contains("unknown view `normals`") && msg.contains("shadow-map"),
+        msg.contains("unknown view `normals`")
+            && msg.contains("uv, mip")
+            && msg.contains("shadow-map"),
         "{msg}"
     );
+    let msg = case.fails(&["--view", "uv=2"]);
+    assert!(msg.contains("takes no argument"), "{msg}");
+}
+
+#[test]
+fn the_fragment_views_write_pictures_of_the_scenes_size() {
+    let dir = tempfile::tempdir().unwrap();
+    for view in ["uv", "mip"] {
+        let out = dir.path().join(format!("{view}.png"));
+        let o = baft(&[
+            "render",
+            "examples/reference/floor_mandrill_mipmap.toml",
+            "--view",
+            view,
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let img = image::open(&out).unwrap().to_rgb8();
+        let normal = dir.path().join("picture.png");
+        let o = baft(&[
+            "render",
+            "examples/reference/floor_mandrill_mipmap.toml",
+            "-o",
+            normal.to_str().unwrap(),
+        ]);
+        assert!(o.status.success());
+        let picture = image::open(&normal).unwrap().to_rgb8();
+        assert_eq!(img.dimensions(), picture.dimensions(), "{view}");
+        assert_ne!(
+            img.as_raw(),
+            picture.as_raw(),
+            "the {view} view is not the picture"
+        );
+        let distinct: std::collections::BTreeSet<[u8; 3]> = img.pixels().map(|p| p.0).collect();
+        assert!(distinct.len() > 20, "{view}: {} colours", distinct.len());
+    }
 }

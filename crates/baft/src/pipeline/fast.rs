@@ -47,6 +47,7 @@ impl FastPath {
             && shader.shadows.is_empty()
             && shader.blend.is_none()
             && shader.color_mask == [true; 4]
+            && shader.view.is_none()
             && shader.units.len() <= 1;
         if !plain {
             return None;

@@ -15,9 +15,10 @@ use super::state::MAX_TEXTURE_UNITS;
 use super::state::{
     AlphaTest, Blend, BlendFactor, CompareFunc, DepthState, DrawState, TexEnv, TexEnvMode,
 };
-use super::state::{ShadowTest, StencilState, TexGen};
+use super::state::{FragmentView, MIP_COLORS, ShadowTest, StencilState, TexGen};
 use super::vertex::{Layout, MAX_SHADOWS, generate};
 use crate::light::{Lighting, Shade};
+use crate::texture::sampler::LevelChoice;
 use crate::texture::{CubeSampler, Format, MagFilter, MinFilter, Sampler, TextureKind};
 use glam::Mat4;
 
@@ -95,6 +96,46 @@ impl Unit<'_> {
     }
 }
 
+/// The colour the learning view `view` writes for a fragment whose unit 0
+/// (if any) has coordinates `c` and level of detail `lambda`.
+pub(crate) fn view_color(
+    view: FragmentView,
+    unit: Option<&Unit<'_>>,
+    c: Vec4,
+    lambda: f32,
+) -> Vec4 {
+    let Some(unit) = unit else {
+        return Vec4::new(0.1, 0.1, 0.1, 1.0);
+    };
+    match view {
+        FragmentView::TexCoords => {
+            let (s, t) = match unit.lookup {
+                Lookup::TwoD(_) => (c.x / c.w, c.y / c.w),
+                Lookup::Cube(_) => (c.x, c.y),
+            };
+            Vec4::new(s - s.floor(), t - t.floor(), 0.0, 1.0)
+        }
+        FragmentView::MipLevel => {
+            let band = |d: usize| Vec3::from_array(MIP_COLORS[d.min(MIP_COLORS.len() - 1)]);
+            // A cube map's faces share their parameters and sizes.
+            let sampler = match &unit.lookup {
+                Lookup::TwoD(sampler) => sampler,
+                Lookup::Cube(cube) => cube.face(0),
+            };
+            let rgb = match sampler.levels_for(lambda) {
+                LevelChoice::One(d, _) => band(d),
+                LevelChoice::Two(d, f, _) => band(d).lerp(band(d + 1), f),
+            };
+            let rgb = if sampler.magnifies(lambda) {
+                rgb * 0.5
+            } else {
+                rgb
+            };
+            rgb.extend(1.0)
+        }
+    }
+}
+
 /// One draw's fragment state, prepared for the rasterizer.
 pub(crate) struct Shader<'f> {
     /// In place (like the samplers' levels): a shader allocates nothing.
@@ -111,6 +152,8 @@ pub(crate) struct Shader<'f> {
     pub color_mask: [bool; 4],
     /// Number of interpolated varyings.
     pub varyings: usize,
+    /// A learning view: what fragments write instead of their colour.
+    pub view: Option<FragmentView>,
     /// The 8-lane path, when it handles this state.
     pub fast: Option<super::fast::FastPath>,
 }
@@ -187,6 +230,7 @@ impl<'f> Shader<'f> {
             }),
             color_mask: state.color_mask,
             varyings: layout.interpolated,
+            view: state.view,
             fast: None,
         };
         shader.fast = super::fast::FastPath::new(&shader);

@@ -16,7 +16,7 @@
 
 use glam::Vec4;
 
-use super::fragment::{Shader, blend, tex_env};
+use super::fragment::{Shader, blend, tex_env, view_color};
 use super::setup::{Plane, Triangle, eval};
 use super::target::to_unorm8;
 use super::vertex::{COLOR, MAX_VARYINGS};
@@ -239,7 +239,8 @@ fn quad(
         for k in 0..4 {
             coords[u][k] = unit.coords(&var[k]);
         }
-        if unit.needs_lod {
+        // The `mip` view shows λ even where the filters ignore it.
+        if unit.needs_lod || shader.view == Some(super::FragmentView::MipLevel) {
             lod[u] = unit.lod(&coords[u]);
         }
     }
@@ -305,6 +306,11 @@ fn quad(
         }
         if let Some(st) = &shader.stencil {
             band.stencil[index] = st.update(band.stencil[index], st.pass);
+        }
+        if let Some(view) = shader.view {
+            let c = view_color(view, shader.units.first(), coords[0][k], lod[0]);
+            band.color[index] = to_unorm8(c);
+            continue;
         }
         let out = match &shader.blend {
             Some(b) => {

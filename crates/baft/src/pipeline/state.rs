@@ -305,7 +305,48 @@ pub struct DrawState {
     /// each multiplies the fragment's colour, after the colour sum, by the
     /// fraction of its shadow-map samples that see the light.
     pub shadows: Vec<ShadowTest>,
+    /// A learning view (beyond GL): what the fragments write instead of
+    /// their colour. `None` is the picture.
+    pub view: Option<FragmentView>,
 }
+
+named_enum! {
+    /// What a learning view writes for each fragment in place of its
+    /// colour, after every test has passed (so that it shows the surfaces
+    /// the picture shows); blending and the colour mask do not apply.
+    FragmentView {
+        /// Texture unit 0's (s/q, t/q), their fractional parts as red and
+        /// green: wrapping and seams show as jumps. Untextured fragments
+        /// are dark grey.
+        TexCoords = "uv",
+        /// The mip level unit 0 reads, as colour bands ([`MIP_COLORS`],
+        /// relative to the base level):
+        /// a blend of two bands by λ's fraction where two levels are
+        /// read, half as bright where the texture is magnified.
+        MipLevel = "mip",
+    }
+}
+
+/// The colours of mip levels 0, 1, 2, … in the `mip` view: one for each
+/// level a texture can have (⌊log2 MAX_TEXTURE_SIZE⌋ + 1), a hue wheel
+/// from red to magenta, then pink, white, grey and brown.
+pub const MIP_COLORS: [[f32; 3]; 15] = [
+    [1.0, 0.0, 0.0],
+    [1.0, 0.5, 0.0],
+    [1.0, 1.0, 0.0],
+    [0.5, 1.0, 0.0],
+    [0.0, 0.8, 0.0],
+    [0.0, 0.8, 0.5],
+    [0.0, 1.0, 1.0],
+    [0.0, 0.5, 1.0],
+    [0.0, 0.0, 1.0],
+    [0.5, 0.0, 1.0],
+    [1.0, 0.0, 1.0],
+    [1.0, 0.5, 0.75],
+    [1.0, 1.0, 1.0],
+    [0.6, 0.6, 0.6],
+    [0.5, 0.25, 0.0],
+];
 
 named_enum! {
     /// What the stencil test does to the stored value (GL 1.5 §4.1.5).
@@ -427,6 +468,7 @@ impl Clone for DrawState {
             scissor,
             stencil,
             shadows,
+            view,
         } = source;
         self.modelview = *modelview;
         self.projection = *projection;
@@ -457,6 +499,7 @@ impl Clone for DrawState {
         self.scissor = *scissor;
         self.stencil = *stencil;
         self.shadows.clone_from(shadows);
+        self.view = *view;
     }
 }
 
@@ -483,6 +526,7 @@ impl DrawState {
             scissor: None,
             stencil: None,
             shadows: Vec::new(),
+            view: None,
         }
     }
 }

@@ -25,9 +25,9 @@ pub use animation::{Interpolation, Track};
 use crate::error::{Error, Result};
 use crate::light::{Light, LightModel, Lighting, Material};
 use crate::pipeline::{
-    Blend, BlendFactor, Clear, CompareFunc, DrawState, Frame, PolygonOffset, Primitive, Renderer,
-    ShadowTest, StencilOp, StencilState, Target, TexEnv, TexEnvMode, TexGen, TexGenMode,
-    TextureUnit, Vertex, Viewport,
+    Blend, BlendFactor, Clear, CompareFunc, DrawState, FragmentView, Frame, PolygonOffset,
+    Primitive, Renderer, ShadowTest, StencilOp, StencilState, Target, TexEnv, TexEnvMode, TexGen,
+    TexGenMode, TextureUnit, Vertex, Viewport,
 };
 use crate::shadow::ShadowMap;
 use crate::texture::{SamplerParams, TexImage, Texture, TextureKind};
@@ -358,6 +358,9 @@ pub struct RenderOptions {
     pub zoom: f64,
     /// Filters, wrap mode and environment forced on the objects' textures.
     pub textures: TextureOverride,
+    /// A learning view of the camera's picture (not of shadow buffers or
+    /// rendered cube maps, which stay as they are).
+    pub view: Option<FragmentView>,
 }
 
 impl Default for RenderOptions {
@@ -368,6 +371,7 @@ impl Default for RenderOptions {
             spin: [0.0; 2],
             zoom: 1.0,
             textures: TextureOverride::default(),
+            view: None,
         }
     }
 }
@@ -499,6 +503,7 @@ impl Scene {
             with_shadows: true,
             spin: options.spin,
             textures: options.textures,
+            fragment_view: options.view,
         };
         self.draw_view(frame, &view, &dynamic)
     }
@@ -625,6 +630,7 @@ impl Scene {
                 with_shadows: false,
                 spin: [0.0; 2],
                 textures: TextureOverride::default(),
+                fragment_view: None,
             };
             self.draw_view(&mut f, &v, dynamic)?;
             renderer.render(&f, &mut target)?;
@@ -938,6 +944,7 @@ impl Scene {
                 }
                 state.textures.extend(extra.iter().cloned());
             }
+            state.view = v.fragment_view;
             match pass.flat_color {
                 Some(color) => {
                     let vertices: Vec<Vertex> =
@@ -1007,6 +1014,7 @@ impl Scene {
                 with_shadows: false,
                 spin: [0.0; 2],
                 textures: TextureOverride::default(),
+                fragment_view: None,
             };
             let pass = Pass {
                 depth_only: true,
@@ -1282,6 +1290,8 @@ struct View<'a> {
     /// Extra rotations about x and y for every object (degrees).
     spin: [f64; 2],
     textures: TextureOverride,
+    /// What the fragments write (`None`: the picture).
+    fragment_view: Option<FragmentView>,
 }
 
 /// How one pass draws an object: the lights, and what it overrides.

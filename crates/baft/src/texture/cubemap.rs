@@ -140,6 +140,11 @@ impl<'t> CubeSampler<'t> {
         )
     }
 
+    /// The sampler of face `k` (in [`CubeFace::ALL`] order).
+    pub(crate) fn face(&self, k: usize) -> &Sampler<'t> {
+        &self.faces[k]
+    }
+
     /// The filtered value in direction `r` at level of detail `lambda`.
     pub fn sample(&self, r: Vec3, lambda: f32) -> Vec4 {
         let Some((face, s, t)) = select(r) else {

@@ -319,6 +319,11 @@ impl<'t> Sampler<'t> {
         }
     }
 
+    /// Whether λ magnifies (λ ≤ c, §3.8.9; NaN λ too, as in `sample`).
+    pub(crate) fn magnifies(&self, lambda: f32) -> bool {
+        lambda.is_nan() || lambda <= self.c
+    }
+
     /// Which levels λ reads and how they blend (eq. 3.20, 3.21): the
     /// magnification/minification choice included. Levels are relative to
     /// the base level.

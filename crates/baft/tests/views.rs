@@ -1,0 +1,140 @@
+//! The learning views (`FragmentView`): what they write, checked against
+//! what the lecture's formulas say it must be.
+
+mod common;
+
+use std::sync::Arc;
+
+use glam::{Vec3, Vec4};
+
+use baft::pipeline::{
+    DrawState, FragmentView, Frame, MIP_COLORS, Primitive, Renderer, Target, TextureUnit, Vertex,
+};
+use baft::scene::RenderOptions;
+use baft::texture::{Format, SamplerParams, TexImage, Texture};
+use baft::transform;
+
+const W: u32 = 64;
+const H: u32 = 48;
+
+/// A screen-filling quad facing the camera, texture coordinates
+/// (0, 0)–(`s1`, `t1`) from the bottom-left corner, drawn with `view`.
+fn quad_target(view: Option<FragmentView>, s1: f32, t1: f32) -> Target {
+    let texels = (0..16).map(|i| [i as u8 * 16, 128, 64, 255]).collect();
+    let texture = Arc::new(Texture::new(
+        Format::Rgb,
+        TexImage::new(4, 4, texels).unwrap(),
+    ));
+    let mut state = DrawState::new(W, H);
+    state.projection = transform::ortho(0.0, f64::from(W), 0.0, f64::from(H), -1.0, 1.0).unwrap();
+    state
+        .textures
+        .push(TextureUnit::new(texture, SamplerParams::default_nearest()));
+    state.view = view;
+    let (w, h) = (W as f32, H as f32);
+    let quad = [
+        Vertex::new(0.0, 0.0, 0.0).tex(0.0, 0.0),
+        Vertex::new(w, 0.0, 0.0).tex(s1, 0.0),
+        Vertex::new(w, h, 0.0).tex(s1, t1),
+        Vertex::new(0.0, h, 0.0).tex(0.0, t1),
+    ];
+    let mut target = Target::new(W, H).unwrap();
+    target.clear_color(Vec4::new(0.0, 0.0, 1.0, 1.0));
+    let mut frame = Frame::for_target(&target);
+    frame.draw(&state, Primitive::Quads, &quad);
+    Renderer::new(1)
+        .unwrap()
+        .render(&frame, &mut target)
+        .unwrap();
+    target
+}
+
+/// The uv view of a screen-aligned quad: at window pixel (x, y), s and t
+/// are the pixel centre's fraction of the quad, times the repeats; the
+/// view writes their fractional parts as red and green, rounded to 8 bits.
+#[test]
+fn the_uv_view_writes_the_coordinates_fractions() {
+    for (s1, t1) in [(1.0f32, 1.0f32), (3.0, 2.0)] {
+        let target = quad_target(Some(FragmentView::TexCoords), s1, t1);
+        for (x, y) in [(0u32, 0u32), (5, 40), (31, 17), (50, 3), (63, 47)] {
+            let s = (x as f32 + 0.5) / W as f32 * s1;
+            let t = (y as f32 + 0.5) / H as f32 * t1;
+            let want = [s - s.floor(), t - t.floor()].map(|v| (v * 255.0).round() as i32);
+            // Rows are stored top first; window y counts up.
+            let got = target.pixel(x, H - 1 - y);
+            for (c, w) in want.iter().enumerate() {
+                assert!(
+                    (i32::from(got[c]) - w).abs() <= 1,
+                    "repeats ({s1}, {t1}), pixel ({x}, {y}), channel {c}: {} not {w}",
+                    got[c]
+                );
+            }
+            assert_eq!(got[2], 0, "blue is 0 in the uv view");
+        }
+    }
+}
+
+/// Without a view the same draw is the picture (the view is not on by
+/// default, and switching it off leaves nothing behind).
+#[test]
+fn no_view_is_the_picture() {
+    let picture = quad_target(None, 1.0, 1.0);
+    let viewed = quad_target(Some(FragmentView::TexCoords), 1.0, 1.0);
+    assert_ne!(picture.pixels(), viewed.pixels());
+    // Texel (i, j) of the 4x4 texture has red 16·(4j + i), blue 64.
+    let p = picture.pixel(0, H - 1);
+    assert_eq!((p[0], p[1], p[2]), (0, 128, 64));
+}
+
+/// Distance from `rgb` to the nearest point of the mip bands' blends:
+/// the level (with λ's fraction) the pixel shows.
+fn level_shown(rgb: [u8; 4]) -> f32 {
+    let p = Vec3::new(rgb[0] as f32, rgb[1] as f32, rgb[2] as f32) / 255.0;
+    let band = |d: usize| Vec3::from_array(MIP_COLORS[d]);
+    let mut best = (f32::INFINITY, 0.0);
+    for d in 0..MIP_COLORS.len() - 1 {
+        for k in 0..=20 {
+            let f = k as f32 / 20.0;
+            let e = (band(d).lerp(band(d + 1), f) - p).length();
+            if e < best.0 {
+                best = (e, d as f32 + f);
+            }
+        }
+    }
+    assert!(best.0 < 0.05, "{rgb:?} is no mip band's colour");
+    best.1
+}
+
+/// The mip view of the lecture's floor: levels increase towards the
+/// horizon, as λ does with distance (digest §11).
+#[test]
+fn the_mip_view_of_the_floor_rises_towards_the_horizon() {
+    let options = RenderOptions {
+        view: Some(FragmentView::MipLevel),
+        ..RenderOptions::default()
+    };
+    let target = common::render_with("examples/reference/floor_mandrill_mipmap.toml", 1, options);
+    let (w, h) = (target.width(), target.height());
+    let background = target.pixel(w / 2, 0);
+    // The centre column from the bottom row up to the horizon.
+    let mut levels = Vec::new();
+    for y in (0..h).rev() {
+        let p = target.pixel(w / 2, y);
+        if p == background {
+            break;
+        }
+        levels.push(level_shown(p));
+    }
+    assert!(
+        levels.len() > h as usize / 4,
+        "the floor fills the bottom of the picture"
+    );
+    for pair in levels.windows(2) {
+        assert!(pair[1] >= pair[0] - 0.1, "levels fall going up: {pair:?}");
+    }
+    let (first, last) = (levels[0], levels[levels.len() - 1]);
+    assert!(
+        last - first >= 3.0,
+        "levels {first} at the bottom, {last} at the horizon"
+    );
+}
