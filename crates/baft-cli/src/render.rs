@@ -29,7 +29,8 @@ pub struct Args {
     threads: usize,
     /// Write a view of one stage instead of the picture: `uv` (texture
     /// coordinates' fractions as red and green), `mip` (the mip level each
-    /// pixel reads, as colour bands), `shadow-map[=N]` (the depth buffer of
+    /// pixel reads, as colour bands), `depth` (eye distance, near black, far
+    /// light grey), `shadow-map[=N]` (the depth buffer of
     /// the N-th shadowed light, 0 if not given, near black, far white).
     #[arg(long, value_name = "VIEW")]
     view: Option<String>,
@@ -76,7 +77,8 @@ pub fn run(args: Args) -> baft::Result<()> {
     baft::output::save_png(&target, &args.output)
 }
 
-/// `--view shadow-map[=LIGHT]`, or the error of a view baft does not have.
+/// `--view depth`, `--view shadow-map[=LIGHT]`, or the error of a view
+/// baft does not have.
 fn shadow_map_or_unknown(
     scene: &Scene,
     options: &RenderOptions,
@@ -86,6 +88,15 @@ fn shadow_map_or_unknown(
 ) -> baft::Result<()> {
     let (name, arg) = view.split_once('=').unwrap_or((view, ""));
     match name {
+        "depth" => {
+            if !arg.is_empty() {
+                return Err(baft::Error::Parameter(format!(
+                    "--view {view}: the depth view takes no argument"
+                )));
+            }
+            let picture = scene.depth_view(options, renderer)?;
+            baft::output::save_png_image(&picture, output)
+        }
         "shadow-map" => {
             let light = if arg.is_empty() {
                 0
@@ -100,7 +111,7 @@ fn shadow_map_or_unknown(
             baft::output::save_png_image(&picture, output)
         }
         other => Err(baft::Error::Parameter(format!(
-            "unknown view `{other}`; the views are: {}, shadow-map[=LIGHT]",
+            "unknown view `{other}`; the views are: {}, depth, shadow-map[=LIGHT]",
             FragmentView::NAMES.join(", ")
         ))),
     }

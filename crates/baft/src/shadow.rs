@@ -161,18 +161,6 @@ impl ShadowMap {
     /// nearest stored depth is black and the farthest white (the
     /// background, depth 1, stays white); a cube map as a horizontal cross.
     pub fn picture(&self) -> crate::texture::TexImage {
-        let grey = |depths: &[f32]| {
-            let (lo, hi) = depths
-                .iter()
-                .filter(|d| **d < 1.0)
-                .fold((1.0f32, 0.0f32), |(a, b), &d| (a.min(d), b.max(d)));
-            let span = (hi - lo).max(1e-6);
-            move |d: f32| {
-                let v = if d >= 1.0 { 1.0 } else { (d - lo) / span * 0.9 };
-                let g = (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
-                [g, g, g, 255]
-            }
-        };
         match self {
             ShadowMap::Planar {
                 width,
@@ -208,6 +196,22 @@ impl ShadowMap {
 /// coordinates: `T(½, ½, ½)·S(½, ½, ½)`, as the shadow-map texture matrix.
 pub fn bias_matrix() -> Mat4 {
     Mat4::from_translation(Vec3::splat(0.5)) * Mat4::from_scale(Vec3::splat(0.5))
+}
+
+/// The grey level of each depth in a picture of `depths`: the nearest
+/// drawn depth black, the farthest 0.9 (light grey), and 1 (nothing drawn)
+/// white.
+pub(crate) fn grey(depths: &[f32]) -> impl Fn(f32) -> [u8; 4] {
+    let (lo, hi) = depths
+        .iter()
+        .filter(|d| **d < 1.0)
+        .fold((1.0f32, 0.0f32), |(a, b), &d| (a.min(d), b.max(d)));
+    let span = (hi - lo).max(1e-6);
+    move |d: f32| {
+        let v = if d >= 1.0 { 1.0 } else { (d - lo) / span * 0.9 };
+        let g = (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+        [g, g, g, 255]
+    }
 }
 
 #[cfg(test)]

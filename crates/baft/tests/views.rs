@@ -138,3 +138,44 @@ fn the_mip_view_of_the_floor_rises_towards_the_horizon() {
         "levels {first} at the bottom, {last} at the horizon"
     );
 }
+
+/// The depth view turns window depth back into eye distance: three
+/// squares facing the camera at distances 2, 3.5 and 5 are black, the
+/// grey halfway (3.5 is halfway from 2 to 5 in distance, not in window
+/// depth, where it sits at 0.71 of the way) and light grey (0.9).
+#[test]
+fn the_depth_view_is_linear_in_eye_distance() {
+    let (near, far, half) = (1.0f64, 10.0f64, (30.0f64).to_radians().tan());
+    let mut objects = String::new();
+    for (k, (u, d)) in [(-0.6f64, 2.0f64), (0.0, 3.5), (0.6, 5.0)]
+        .iter()
+        .enumerate()
+    {
+        let (cx, r) = (u * half * d, 0.15 * half * d);
+        let corner =
+            |sx: f64, sy: f64| format!("{{ position = [{}, {}, {}] }}", cx + sx * r, sy * r, -d);
+        objects += &format!(
+            "[[objects]]\nname = \"square{k}\"\nblocks = [{{ primitive = \"quads\", vertices = [{}, {}, {}, {}] }}]\n",
+            corner(-1.0, -1.0),
+            corner(1.0, -1.0),
+            corner(1.0, 1.0),
+            corner(-1.0, 1.0)
+        );
+    }
+    let scene = common::load_text(&format!(
+        "[output]\nsize = [96, 96]\nbackground = [0.0, 0.0, 0.0]\n\
+         [camera]\nperspective = {{ fovy = 60.0, near = {near}, far = {far} }}\n\
+         look_at = {{ eye = [0.0, 0.0, 0.0], center = [0.0, 0.0, -1.0] }}\n{objects}"
+    ));
+    let renderer = Renderer::new(1).unwrap();
+    let picture = scene
+        .depth_view(&RenderOptions::default(), &renderer)
+        .unwrap();
+    let grey = |x: u32| picture.texels()[(48 * 96 + x) as usize][0];
+    let want = [0u8, 115, 230];
+    for (x, w) in [19u32, 48, 76].iter().zip(want) {
+        let g = grey(*x);
+        assert!(g.abs_diff(w) <= 1, "pixel {x}: {g}, not {w}");
+    }
+    assert_eq!(grey(2), 255, "the background is white");
+}

@@ -1164,6 +1164,33 @@ impl Scene {
         Ok((centre, (0.5 * (hi - lo).length()).max(1e-3)))
     }
 
+    /// The camera's depth buffer as a grey picture of eye distance: window
+    /// depth d turned back into the distance z = n·f / (f − d·(f − n)) of
+    /// a perspective camera (near n, far f; an orthographic camera's
+    /// depth is linear already), then the nearest surface black, the
+    /// farthest light grey and the background white.
+    pub fn depth_view(&self, options: &RenderOptions, renderer: &Renderer) -> Result<TexImage> {
+        let target = self.render(options, renderer)?;
+        let linear: Vec<f32> = target
+            .depths()
+            .iter()
+            .map(|&d| match self.near_far() {
+                _ if d >= 1.0 => 1.0,
+                Some((n, f)) => {
+                    let z = n * f / (f - f64::from(d) * (f - n));
+                    ((z - n) / (f - n)) as f32
+                }
+                None => d,
+            })
+            .collect();
+        let grey = crate::shadow::grey(&linear);
+        TexImage::new(
+            target.width(),
+            target.height(),
+            linear.iter().map(|&v| grey(v)).collect(),
+        )
+    }
+
     /// The depth buffer of light `light` as a grey picture (linear depth:
     /// near black, far white; a cube map as a horizontal cross).
     pub fn shadow_map_view(
