@@ -29,8 +29,10 @@ pub struct Args {
     threads: usize,
     /// Write a view of one stage instead of the picture: `uv` (texture
     /// coordinates' fractions as red and green), `mip` (the mip level each
-    /// pixel reads, as colour bands), `depth` (eye distance, near black, far
-    /// light grey), `shadow-map[=N]` (the depth buffer of
+    /// pixel reads, as colour bands), `affine` (the picture with texture
+    /// coordinates interpolated linearly on the screen: the lecture's
+    /// figure 4), `depth` (eye distance, near black, far light grey),
+    /// `shadow-map[=N]` (the depth buffer of
     /// the N-th shadowed light, 0 if not given, near black, far white).
     #[arg(long, value_name = "VIEW")]
     view: Option<String>,

@@ -487,7 +487,9 @@ fn the_shadow_map_view_writes_the_lights_depth_buffer() {
     let msg = case.fails(&["--view", "normals"]);
     assert!(
         msg.contains("unknown view `normals`")
-            && msg.contains("uv, mip, depth")
+            && ["uv", "mip", "affine", "depth"]
+                .iter()
+                .all(|v| msg.contains(v))
             && msg.contains("shadow-map"),
         "{msg}"
     );
@@ -498,7 +500,7 @@ fn the_shadow_map_view_writes_the_lights_depth_buffer() {
 #[test]
 fn the_fragment_views_write_pictures_of_the_scenes_size() {
     let dir = tempfile::tempdir().unwrap();
-    for view in ["uv", "mip", "depth"] {
+    for view in ["uv", "mip", "affine", "depth"] {
         let out = dir.path().join(format!("{view}.png"));
         let o = baft(&[
             "render",

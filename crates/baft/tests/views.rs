@@ -179,3 +179,65 @@ fn the_depth_view_is_linear_in_eye_distance() {
     }
     assert_eq!(grey(2), 255, "the background is white");
 }
+
+/// A checkered square 3 units in front of a perspective camera, turned
+/// `tilt` degrees about x, rendered with `view`.
+fn square(tilt: f64, view: Option<FragmentView>) -> Target {
+    let scene = common::load_text(&format!(
+        "[output]\nsize = [96, 96]\nbackground = [0.0, 0.0, 1.0]\n\
+         [camera]\nperspective = {{ fovy = 60.0, near = 0.5, far = 10.0 }}\n\
+         look_at = {{ eye = [0.0, 0.0, 3.0], center = [0.0, 0.0, 0.0] }}\n\
+         [textures.checks]\nprocedural = \"checkerboard\"\nfilter = \"nearest\"\n\
+         [[objects]]\nname = \"square\"\ntexture = \"checks\"\ntexture_env = \"replace\"\n\
+         transform = [{{ rotate = {tilt}, axis = [1.0, 0.0, 0.0] }}]\n\
+         blocks = [{{ primitive = \"quads\", vertices = [\n\
+           {{ position = [-1.0, -1.0, 0.0], texcoord = [0.0, 0.0] }},\n\
+           {{ position = [1.0, -1.0, 0.0], texcoord = [1.0, 0.0] }},\n\
+           {{ position = [1.0, 1.0, 0.0], texcoord = [1.0, 1.0] }},\n\
+           {{ position = [-1.0, 1.0, 0.0], texcoord = [0.0, 1.0] }} ] }}]\n"
+    ));
+    let options = RenderOptions {
+        view,
+        ..RenderOptions::default()
+    };
+    scene.render(&options, &Renderer::new(1).unwrap()).unwrap()
+}
+
+/// Pixels whose colours differ between two pictures.
+fn differing(a: &Target, b: &Target) -> usize {
+    a.pixels()
+        .iter()
+        .zip(b.pixels())
+        .filter(|(p, q)| p != q)
+        .count()
+}
+
+/// The affine view is the lecture's figure 4: facing the camera (all
+/// vertices at one depth) affine and perspective-correct interpolation
+/// agree; tilted, straight texture lines bend and the pictures differ.
+#[test]
+fn the_affine_view_differs_only_under_perspective() {
+    let affine = Some(FragmentView::Affine);
+    let facing = differing(&square(0.0, None), &square(0.0, affine));
+    assert!(
+        facing <= 96 * 96 / 1000,
+        "{facing} pixels differ facing the camera"
+    );
+    let tilted = differing(&square(-60.0, None), &square(-60.0, affine));
+    assert!(
+        tilted >= 96 * 96 / 20,
+        "only {tilted} pixels differ when tilted"
+    );
+    // The view changes interpolation, not what is drawn: the same pixels
+    // are covered (the background is blue, the square black and white).
+    let covered = |t: &Target| {
+        t.pixels()
+            .iter()
+            .filter(|p| p[2] != 255 || p[0] == 255)
+            .count()
+    };
+    assert_eq!(
+        covered(&square(-60.0, None)),
+        covered(&square(-60.0, affine))
+    );
+}

@@ -133,6 +133,7 @@ pub(crate) fn view_color(
             };
             rgb.extend(1.0)
         }
+        FragmentView::Affine => unreachable!("the affine view writes the picture's colours"),
     }
 }
 

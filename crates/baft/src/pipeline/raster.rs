@@ -307,7 +307,7 @@ fn quad(
         if let Some(st) = &shader.stencil {
             band.stencil[index] = st.update(band.stencil[index], st.pass);
         }
-        if let Some(view) = shader.view {
+        if let Some(view) = shader.view.filter(|v| v.replaces_color()) {
             let c = view_color(view, shader.units.first(), coords[0][k], lod[0]);
             band.color[index] = to_unorm8(c);
             continue;

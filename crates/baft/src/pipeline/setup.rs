@@ -259,11 +259,18 @@ impl<'s> Setup<'s> {
             let m = z.dx.abs().max(z.dy.abs());
             z.a += m * offset.factor + DEPTH_RESOLUTION * offset.units;
         }
-        let inv_w = plane(screen[0].inv_w, screen[1].inv_w, screen[2].inv_w);
+        // The `affine` view interpolates every varying linearly on the
+        // screen, as if every vertex had w = 1 (the lecture's figure 4).
+        let affine = self.state.view == Some(super::FragmentView::Affine);
+        let w = if affine {
+            [1.0; 3]
+        } else {
+            map3(screen.each_ref(), |s| s.inv_w)
+        };
+        let inv_w = plane(w[0], w[1], w[2]);
 
         let flat = if self.flat { self.layout.colors() } else { 0 };
         let at = planes.len() as u32;
-        let w = map3(screen.each_ref(), |s| s.inv_w);
         // Varying k of each vertex, from the back colours where swapped.
         let var = |k: usize| {
             let k = if k < swapped { back + k } else { k };

@@ -306,14 +306,15 @@ pub struct DrawState {
     /// fraction of its shadow-map samples that see the light.
     pub shadows: Vec<ShadowTest>,
     /// A learning view (beyond GL): what the fragments write instead of
-    /// their colour. `None` is the picture.
+    /// their colour, or how they are interpolated. `None` is the picture.
     pub view: Option<FragmentView>,
 }
 
 named_enum! {
-    /// What a learning view writes for each fragment in place of its
-    /// colour, after every test has passed (so that it shows the surfaces
-    /// the picture shows); blending and the colour mask do not apply.
+    /// A learning view: what a fragment writes in place of its colour,
+    /// after every test has passed (so that it shows the surfaces the
+    /// picture shows; blending and the colour mask do not apply), or how
+    /// its varyings are interpolated.
     FragmentView {
         /// Texture unit 0's (s/q, t/q), their fractional parts as red and
         /// green: wrapping and seams show as jumps. Untextured fragments
@@ -324,6 +325,19 @@ named_enum! {
         /// a blend of two bands by λ's fraction where two levels are
         /// read, half as bright where the texture is magnified.
         MipLevel = "mip",
+        /// The picture with every varying (texture coordinates, colours)
+        /// interpolated linearly in screen space instead of
+        /// perspective-correctly: the wrong result of the lecture's
+        /// figure 4, which bends straight texture lines on a tilted plane.
+        Affine = "affine",
+    }
+}
+
+impl FragmentView {
+    /// Whether the view writes colours of its own (else it changes how
+    /// the picture is made).
+    pub fn replaces_color(self) -> bool {
+        matches!(self, FragmentView::TexCoords | FragmentView::MipLevel)
     }
 }
 
