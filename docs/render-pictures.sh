@@ -37,6 +37,7 @@ render examples/reference/floor_mandrill_mipmap.toml --view mip -o "$out/view-mi
 render examples/shadows.toml --view depth -o "$out/view-depth.png"
 render examples/reference/floor_mipmap.toml -o "$out/view-perspective.png"
 render examples/reference/floor_mipmap.toml --view affine -o "$out/view-affine.png"
+render examples/spot.toml --view overdraw -o "$out/view-overdraw.png"
 # The same scene without depth bias, to show the acne it prevents.
 mkdir -p target/pictures
 sed 's/bias = \[1.5, 2.0\]/bias = [0.0, 0.0]/' examples/shadow-acne.toml > examples/.acne-no-bias.toml

@@ -31,7 +31,8 @@ pub struct Args {
     /// coordinates' fractions as red and green), `mip` (the mip level each
     /// pixel reads, as colour bands), `affine` (the picture with texture
     /// coordinates interpolated linearly on the screen: the lecture's
-    /// figure 4), `depth` (eye distance, near black, far light grey),
+    /// figure 4), `overdraw` (fragments per pixel, hidden ones too),
+    /// `depth` (eye distance, near black, far light grey),
     /// `shadow-map[=N]` (the depth buffer of
     /// the N-th shadowed light, 0 if not given, near black, far white).
     #[arg(long, value_name = "VIEW")]

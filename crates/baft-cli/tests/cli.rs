@@ -487,7 +487,7 @@ fn the_shadow_map_view_writes_the_lights_depth_buffer() {
     let msg = case.fails(&["--view", "normals"]);
     assert!(
         msg.contains("unknown view `normals`")
-            && ["uv", "mip", "affine", "depth"]
+            && ["uv", "mip", "affine", "overdraw", "depth"]
                 .iter()
                 .all(|v| msg.contains(v))
             && msg.contains("shadow-map"),
@@ -500,7 +500,15 @@ fn the_shadow_map_view_writes_the_lights_depth_buffer() {
 #[test]
 fn the_fragment_views_write_pictures_of_the_scenes_size() {
     let dir = tempfile::tempdir().unwrap();
-    for view in ["uv", "mip", "affine", "depth"] {
+    // Each view with the fewest colours a picture of it has: the floor is
+    // one quad, so its overdraw is 1 fragment or none.
+    for (view, colours) in [
+        ("uv", 20),
+        ("mip", 20),
+        ("affine", 20),
+        ("overdraw", 2),
+        ("depth", 20),
+    ] {
         let out = dir.path().join(format!("{view}.png"));
         let o = baft(&[
             "render",
@@ -528,6 +536,10 @@ fn the_fragment_views_write_pictures_of_the_scenes_size() {
             "the {view} view is not the picture"
         );
         let distinct: std::collections::BTreeSet<[u8; 3]> = img.pixels().map(|p| p.0).collect();
-        assert!(distinct.len() > 20, "{view}: {} colours", distinct.len());
+        assert!(
+            distinct.len() >= colours,
+            "{view}: {} colours",
+            distinct.len()
+        );
     }
 }

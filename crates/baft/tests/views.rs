@@ -8,7 +8,8 @@ use std::sync::Arc;
 use glam::{Vec3, Vec4};
 
 use baft::pipeline::{
-    DrawState, FragmentView, Frame, MIP_COLORS, Primitive, Renderer, Target, TextureUnit, Vertex,
+    DrawState, FragmentView, Frame, MIP_COLORS, OVERDRAW_COLORS, Primitive, Renderer, Target,
+    TextureUnit, Vertex,
 };
 use baft::scene::RenderOptions;
 use baft::texture::{Format, SamplerParams, TexImage, Texture};
@@ -240,4 +241,41 @@ fn the_affine_view_differs_only_under_perspective() {
         covered(&square(-60.0, None)),
         covered(&square(-60.0, affine))
     );
+}
+
+/// The overdraw view counts the fragments of each pixel, hidden ones too:
+/// three overlapping squares (the depth test on, each nearer than the
+/// last) give 0, 1, 2 and 3 where the lecture's painter would see one.
+#[test]
+fn the_overdraw_view_counts_every_fragment() {
+    let mut objects = String::new();
+    for (k, (x0, x1, z)) in [(-0.9, 0.3, -0.5), (-0.3, 0.9, 0.0), (-0.1, 0.1, 0.5)]
+        .iter()
+        .enumerate()
+    {
+        objects += &format!(
+            "[[objects]]\nname = \"square{k}\"\nblocks = [{{ primitive = \"quads\", vertices = [\
+             {{ position = [{x0}, -0.5, {z}] }}, {{ position = [{x1}, -0.5, {z}] }}, \
+             {{ position = [{x1}, 0.5, {z}] }}, {{ position = [{x0}, 0.5, {z}] }}] }}]\n"
+        );
+    }
+    let scene = common::load_text(&format!(
+        "[output]\nsize = [100, 100]\nbackground = [0.3, 0.3, 0.3]\n\
+         [camera]\northo = {{ left = -1.0, right = 1.0, bottom = -1.0, top = 1.0, near = -1.0, far = 1.0 }}\n\
+         {objects}"
+    ));
+    let options = RenderOptions {
+        view: Some(FragmentView::Overdraw),
+        ..RenderOptions::default()
+    };
+    let target = scene.render(&options, &Renderer::new(2).unwrap()).unwrap();
+    for (x, n) in [(3u32, 0usize), (20, 1), (50, 3), (60, 2), (80, 1), (97, 0)] {
+        let p = target.pixel(x, 50);
+        assert_eq!(
+            [p[0], p[1], p[2]],
+            OVERDRAW_COLORS[n],
+            "pixel ({x}, 50): {n} fragments"
+        );
+        assert_eq!(usize::from(p[3]), n, "the count, in alpha");
+    }
 }

@@ -133,7 +133,9 @@ pub(crate) fn view_color(
             };
             rgb.extend(1.0)
         }
-        FragmentView::Affine => unreachable!("the affine view writes the picture's colours"),
+        FragmentView::Affine | FragmentView::Overdraw => {
+            unreachable!("the {} view writes no colour of its own here", view.name())
+        }
     }
 }
 

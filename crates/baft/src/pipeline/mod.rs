@@ -34,8 +34,9 @@ mod vertex;
 
 pub use state::{
     AlphaTest, Blend, BlendFactor, CompareFunc, CullFace, DepthState, DrawState, FragmentView,
-    FrontFace, MAX_TEXTURE_UNITS, MIP_COLORS, PolygonOffset, Primitive, ShadeModel, ShadowTest,
-    StencilOp, StencilState, TexEnv, TexEnvMode, TexGen, TexGenMode, TextureUnit, Viewport,
+    FrontFace, MAX_TEXTURE_UNITS, MIP_COLORS, OVERDRAW_COLORS, PolygonOffset, Primitive,
+    ShadeModel, ShadowTest, StencilOp, StencilState, TexEnv, TexEnvMode, TexGen, TexGenMode,
+    TextureUnit, Viewport,
 };
 pub use target::{MAX_TARGET_PIXELS, MAX_TARGET_SIZE, Target, check_size};
 pub use vertex::Vertex;

@@ -255,6 +255,11 @@ fn quad(
         }
         let (x, y) = (qx + dx, qy + dy);
         let index = (y - band.y0) as usize * band.width + x as usize;
+        if shader.view == Some(super::FragmentView::Overdraw) {
+            // Every fragment counts, hidden or not; nothing else is written.
+            band.color[index] = overdrawn(band.color[index]);
+            continue;
+        }
         let z = eval(&tri.z, tri.origin, x as f32, y as f32).clamp(0.0, 1.0);
         let depth = shader.depth;
         if depth.test && early_depth && !depth.func.test(z, band.depth[index]) {
@@ -327,6 +332,15 @@ fn quad(
             }
         }
     }
+}
+
+/// A pixel of the `overdraw` view with one fragment more: the count in
+/// alpha (cleared to 0), its colour in RGB.
+fn overdrawn(pixel: [u8; 4]) -> [u8; 4] {
+    let n = pixel[3].saturating_add(1);
+    let [r, g, b] =
+        super::state::OVERDRAW_COLORS[usize::from(n).min(super::state::OVERDRAW_COLORS.len() - 1)];
+    [r, g, b, n]
 }
 
 #[cfg(test)]

@@ -330,14 +330,35 @@ named_enum! {
         /// perspective-correctly: the wrong result of the lecture's
         /// figure 4, which bends straight texture lines on a tilted plane.
         Affine = "affine",
+        /// How many fragments each pixel received, hidden ones included
+        /// (every pass of a multipass draw too), as [`OVERDRAW_COLORS`].
+        Overdraw = "overdraw",
     }
 }
+
+/// The colours of 0, 1, 2, … fragments in the `overdraw` view: black,
+/// then blue, green, yellow, orange, red, and white for 6 and more.
+pub const OVERDRAW_COLORS: [[u8; 3]; 7] = [
+    [0, 0, 0],
+    [0, 70, 255],
+    [0, 200, 0],
+    [255, 230, 0],
+    [255, 130, 0],
+    [230, 0, 0],
+    [255, 255, 255],
+];
 
 impl FragmentView {
     /// Whether the view writes colours of its own (else it changes how
     /// the picture is made).
     pub fn replaces_color(self) -> bool {
         matches!(self, FragmentView::TexCoords | FragmentView::MipLevel)
+    }
+
+    /// The colour the target is cleared to under this view, if it has one
+    /// (the `overdraw` view counts in alpha from 0).
+    pub fn clear_color(self) -> Option<glam::Vec4> {
+        (self == FragmentView::Overdraw).then_some(glam::Vec4::ZERO)
     }
 }
 

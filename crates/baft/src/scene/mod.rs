@@ -486,7 +486,11 @@ impl Scene {
         let (width, height) = options.size.unwrap_or(self.size);
         frame.reset(width, height)?;
         let dynamic = self.dynamic_maps(options.frame, renderer)?;
-        frame.clear(Clear::color_and_depth(self.background, 1.0));
+        let background = options.view.and_then(FragmentView::clear_color);
+        frame.clear(Clear::color_and_depth(
+            background.unwrap_or(self.background),
+            1.0,
+        ));
         let buffers = self.shadow_buffers(options.frame, renderer)?;
         let view = View {
             projection: self.projection(width, height, options.zoom)?,
