@@ -32,6 +32,7 @@ pub struct Args {
     /// pixel reads, as colour bands), `affine` (the picture with texture
     /// coordinates interpolated linearly on the screen: the lecture's
     /// figure 4), `overdraw` (fragments per pixel, hidden ones too),
+    /// `normals` (the eye-space normal as (n + 1)/2 in RGB),
     /// `depth` (eye distance, near black, far light grey),
     /// `shadow-map[=N]` (the depth buffer of
     /// the N-th shadowed light, 0 if not given, near black, far white).

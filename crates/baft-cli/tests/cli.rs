@@ -484,10 +484,10 @@ fn the_shadow_map_view_writes_the_lights_depth_buffer() {
     let case = Case::new(&good_quad());
     let msg = case.fails(&["--view", "shadow-map=3"]);
     assert!(msg.contains("no shadow map 3"), "{msg}");
-    let msg = case.fails(&["--view", "normals"]);
+    let msg = case.fails(&["--view", "wireframes"]);
     assert!(
-        msg.contains("unknown view `normals`")
-            && ["uv", "mip", "affine", "overdraw", "depth"]
+        msg.contains("unknown view `wireframes`")
+            && ["uv", "mip", "affine", "overdraw", "normals", "depth"]
                 .iter()
                 .all(|v| msg.contains(v))
             && msg.contains("shadow-map"),

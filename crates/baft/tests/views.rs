@@ -279,3 +279,34 @@ fn the_overdraw_view_counts_every_fragment() {
         assert_eq!(usize::from(p[3]), n, "the count, in alpha");
     }
 }
+
+/// The normals view writes (n + 1) / 2 of the eye-space normal: squares
+/// whose vertices point at the camera, to the right and downwards (the
+/// modelview the identity, so eye space is object space).
+#[test]
+fn the_normals_view_writes_the_eye_space_normal() {
+    let mut state = DrawState::new(W, H);
+    state.projection = transform::ortho(0.0, f64::from(W), 0.0, f64::from(H), -1.0, 1.0).unwrap();
+    state.view = Some(FragmentView::Normals);
+    let mut target = Target::new(W, H).unwrap();
+    let mut frame = Frame::for_target(&target);
+    let cases = [
+        (Vec3::Z, [128u8, 128, 255]),
+        (Vec3::X, [255, 128, 128]),
+        (Vec3::NEG_Y, [128, 0, 128]),
+    ];
+    for (k, (n, _)) in cases.iter().enumerate() {
+        let x0 = 4.0 + 20.0 * k as f32;
+        let square = [(x0, 4.0), (x0 + 16.0, 4.0), (x0 + 16.0, 20.0), (x0, 20.0)]
+            .map(|(x, y)| Vertex::new(x, y, 0.0).normal(*n * 3.0));
+        frame.draw(&state, Primitive::Quads, &square);
+    }
+    Renderer::new(1)
+        .unwrap()
+        .render(&frame, &mut target)
+        .unwrap();
+    for (k, (n, want)) in cases.iter().enumerate() {
+        let p = target.pixel(12 + 20 * k as u32, H - 1 - 12);
+        assert_eq!([p[0], p[1], p[2]], *want, "normal {n}");
+    }
+}

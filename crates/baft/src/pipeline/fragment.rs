@@ -97,13 +97,18 @@ impl Unit<'_> {
 }
 
 /// The colour the learning view `view` writes for a fragment whose unit 0
-/// (if any) has coordinates `c` and level of detail `lambda`.
+/// (if any) has coordinates `c` and level of detail `lambda`, and whose
+/// interpolated eye-space normal is `normal`.
 pub(crate) fn view_color(
     view: FragmentView,
     unit: Option<&Unit<'_>>,
     c: Vec4,
     lambda: f32,
+    normal: Vec3,
 ) -> Vec4 {
+    if view == FragmentView::Normals {
+        return (normal.normalize_or_zero() * 0.5 + Vec3::splat(0.5)).extend(1.0);
+    }
     let Some(unit) = unit else {
         return Vec4::new(0.1, 0.1, 0.1, 1.0);
     };
@@ -133,7 +138,7 @@ pub(crate) fn view_color(
             };
             rgb.extend(1.0)
         }
-        FragmentView::Affine | FragmentView::Overdraw => {
+        FragmentView::Affine | FragmentView::Overdraw | FragmentView::Normals => {
             unreachable!("the {} view writes no colour of its own here", view.name())
         }
     }
@@ -157,6 +162,9 @@ pub(crate) struct Shader<'f> {
     pub varyings: usize,
     /// A learning view: what fragments write instead of their colour.
     pub view: Option<FragmentView>,
+    /// Where the eye-space normal sits among the varyings, if it is
+    /// interpolated.
+    pub normal: Option<usize>,
     /// The 8-lane path, when it handles this state.
     pub fast: Option<super::fast::FastPath>,
 }
@@ -234,6 +242,7 @@ impl<'f> Shader<'f> {
             color_mask: state.color_mask,
             varyings: layout.interpolated,
             view: state.view,
+            normal: layout.normal_eye,
             fast: None,
         };
         shader.fast = super::fast::FastPath::new(&shader);

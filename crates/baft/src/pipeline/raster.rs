@@ -14,7 +14,7 @@
 //! Without an alpha test no fragment is discarded after the depth test, so
 //! the depth test runs first there and hidden fragments are not textured.
 
-use glam::Vec4;
+use glam::{Vec3, Vec4};
 
 use super::fragment::{Shader, blend, tex_env, view_color};
 use super::setup::{Plane, Triangle, eval};
@@ -313,7 +313,10 @@ fn quad(
             band.stencil[index] = st.update(band.stencil[index], st.pass);
         }
         if let Some(view) = shader.view.filter(|v| v.replaces_color()) {
-            let c = view_color(view, shader.units.first(), coords[0][k], lod[0]);
+            let normal = shader
+                .normal
+                .map_or(Vec3::ZERO, |at| Vec3::from_slice(&v[at..at + 3]));
+            let c = view_color(view, shader.units.first(), coords[0][k], lod[0], normal);
             band.color[index] = to_unorm8(c);
             continue;
         }

@@ -333,6 +333,10 @@ named_enum! {
         /// How many fragments each pixel received, hidden ones included
         /// (every pass of a multipass draw too), as [`OVERDRAW_COLORS`].
         Overdraw = "overdraw",
+        /// The interpolated eye-space normal, normalised, as
+        /// (n + 1) / 2 in red, green and blue: facing the camera is
+        /// (½, ½, 1), pale blue.
+        Normals = "normals",
     }
 }
 
@@ -352,7 +356,10 @@ impl FragmentView {
     /// Whether the view writes colours of its own (else it changes how
     /// the picture is made).
     pub fn replaces_color(self) -> bool {
-        matches!(self, FragmentView::TexCoords | FragmentView::MipLevel)
+        matches!(
+            self,
+            FragmentView::TexCoords | FragmentView::MipLevel | FragmentView::Normals
+        )
     }
 
     /// The colour the target is cleared to under this view, if it has one

@@ -92,8 +92,11 @@ impl Layout {
         let lighting = state.lighting.as_ref();
         let per_pixel = lighting.is_some() && state.shade_model == ShadeModel::PerPixel;
         // The fragment stage needs the eye-space normal and position for
-        // per-pixel lighting and for texgen evaluated per fragment.
-        let needs_eye = per_pixel || state.textures.iter().any(|u| u.texgen.fragment_modes());
+        // per-pixel lighting, for texgen evaluated per fragment, and for
+        // the `normals` view.
+        let needs_eye = per_pixel
+            || state.textures.iter().any(|u| u.texgen.fragment_modes())
+            || state.view == Some(super::FragmentView::Normals);
         let mut next = 4;
         let mut take = |n: usize| {
             let at = next;
