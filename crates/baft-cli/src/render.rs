@@ -32,7 +32,8 @@ pub struct Args {
     /// pixel reads, as colour bands), `affine` (the picture with texture
     /// coordinates interpolated linearly on the screen: the lecture's
     /// figure 4), `overdraw` (fragments per pixel, hidden ones too),
-    /// `normals` (the eye-space normal as (n + 1)/2 in RGB),
+    /// `normals` (the eye-space normal as (n + 1)/2 in RGB), `tiles` (the
+    /// bands of rows tinted by the thread that rendered each),
     /// `depth` (eye distance, near black, far light grey),
     /// `shadow-map[=N]` (the depth buffer of
     /// the N-th shadowed light, 0 if not given, near black, far white).
@@ -73,6 +74,8 @@ pub fn run(args: Args) -> baft::Result<()> {
                 )));
             }
             options.view = Some(fragment_view);
+        } else if name == "tiles" && arg.is_empty() {
+            options.tiles = true;
         } else {
             return shadow_map_or_unknown(&scene, &options, &renderer, view, &args.output);
         }
@@ -115,7 +118,7 @@ fn shadow_map_or_unknown(
             baft::output::save_png_image(&picture, output)
         }
         other => Err(baft::Error::Parameter(format!(
-            "unknown view `{other}`; the views are: {}, depth, shadow-map[=LIGHT]",
+            "unknown view `{other}`; the views are: {}, tiles, depth, shadow-map[=LIGHT]",
             FragmentView::NAMES.join(", ")
         ))),
     }

@@ -360,6 +360,7 @@ impl Viewer {
             zoom: self.state.zoom,
             textures: self.state.textures,
             view: None,
+            tiles: false,
         }
     }
 

@@ -487,9 +487,11 @@ fn the_shadow_map_view_writes_the_lights_depth_buffer() {
     let msg = case.fails(&["--view", "wireframes"]);
     assert!(
         msg.contains("unknown view `wireframes`")
-            && ["uv", "mip", "affine", "overdraw", "normals", "depth"]
-                .iter()
-                .all(|v| msg.contains(v))
+            && [
+                "uv", "mip", "affine", "overdraw", "normals", "tiles", "depth"
+            ]
+            .iter()
+            .all(|v| msg.contains(v))
             && msg.contains("shadow-map"),
         "{msg}"
     );

@@ -310,3 +310,56 @@ fn the_normals_view_writes_the_eye_space_normal() {
         assert_eq!([p[0], p[1], p[2]], *want, "normal {n}");
     }
 }
+
+/// The tiles view: every band of `BAND_ROWS` rows has a dark top row and
+/// the picture under 40% of one thread's colour, the same for the whole
+/// band; with one thread, all of them thread 0's.
+#[test]
+fn the_tiles_view_tints_each_band_by_its_thread() {
+    use baft::pipeline::{BAND_ROWS, THREAD_COLORS};
+    let scene = common::load_text(
+        "[output]\nsize = [40, 70]\nbackground = [0.2, 0.4, 0.6]\n\
+         [camera]\northo = { left = -1.0, right = 1.0, bottom = -1.0, top = 1.0, near = -1.0, far = 1.0 }\n\
+         [[objects]]\nname = \"tri\"\nblocks = [{ primitive = \"triangles\", vertices = [\
+         { position = [-0.8, -0.9], color = [1.0, 0.8, 0.1] }, { position = [0.9, -0.2], color = [0.1, 0.9, 0.3] }, \
+         { position = [-0.2, 0.9], color = [0.9, 0.1, 0.7] }] }]\n",
+    );
+    for threads in [1, 2] {
+        let renderer = Renderer::new(threads).unwrap();
+        let picture = scene.render(&RenderOptions::default(), &renderer).unwrap();
+        let options = RenderOptions {
+            tiles: true,
+            ..RenderOptions::default()
+        };
+        let tiles = scene.render(&options, &renderer).unwrap();
+        let (w, h) = (tiles.width(), tiles.height());
+        let mut used = std::collections::BTreeSet::new();
+        for band in 0..h.div_ceil(BAND_ROWS) {
+            let rows = band * BAND_ROWS..((band + 1) * BAND_ROWS).min(h);
+            let tinted = |c: [u8; 3]| {
+                rows.clone().skip(1).all(|y| {
+                    (0..w).all(|x| {
+                        let (p, q) = (picture.pixel(x, y), tiles.pixel(x, y));
+                        (0..3).all(|k| {
+                            u16::from(q[k]) == (u16::from(p[k]) * 3 + u16::from(c[k]) * 2 + 2) / 5
+                        })
+                    })
+                })
+            };
+            let thread = (0..THREAD_COLORS.len()).find(|&t| tinted(THREAD_COLORS[t]));
+            let thread = thread.unwrap_or_else(|| panic!("band {band} is no thread's tint"));
+            used.insert(thread);
+            for x in 0..w {
+                assert_eq!(
+                    tiles.pixel(x, rows.start),
+                    [0, 0, 0, 255],
+                    "band {band}'s top row"
+                );
+            }
+        }
+        assert!(used.len() <= threads, "{used:?} with {threads} threads");
+        if threads == 1 {
+            assert_eq!(used, [0].into(), "one thread renders every band");
+        }
+    }
+}

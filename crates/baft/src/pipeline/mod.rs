@@ -119,6 +119,9 @@ pub struct Frame {
     vertices: Vec<Vertex>,
     /// Every draw's vertices, copied or shared.
     total: usize,
+    /// The `tiles` learning view: each band tinted by the thread that
+    /// rendered it.
+    tiles: bool,
 }
 
 /// Counts of what a frame holds.
@@ -140,6 +143,7 @@ impl Frame {
             used: 0,
             vertices: Vec::new(),
             total: 0,
+            tiles: false,
         })
     }
 
@@ -148,14 +152,15 @@ impl Frame {
         Frame::new(target.width(), target.height()).expect("a target has a valid size")
     }
 
-    /// Forgets every command, keeping the memory for the next frame; the
-    /// frame is then for a `width`x`height` target.
+    /// Forgets every command (and the `tiles` view), keeping the memory
+    /// for the next frame; the frame is then for a `width`x`height` target.
     pub fn reset(&mut self, width: u32, height: u32) -> Result<()> {
         check_size(width, height)?;
         (self.width, self.height) = (width, height);
         self.commands.clear();
         self.vertices.clear();
         self.total = 0;
+        self.tiles = false;
         for draw in &mut self.draws[..self.used] {
             // Shared vertices are let go of (their owner keeps them).
             draw.source = Source::Copied(0);
@@ -166,6 +171,15 @@ impl Frame {
 
     pub fn width(&self) -> u32 {
         self.width
+    }
+
+    /// The `tiles` learning view: once rendered, each band of [`BAND_ROWS`]
+    /// rows (baft's unit of parallel work) is tinted with the colour of the
+    /// thread that rendered it ([`THREAD_COLORS`]) and its top row drawn
+    /// dark. Which thread takes which band changes from run to run; the
+    /// picture under the tint does not.
+    pub fn show_tiles(&mut self, on: bool) {
+        self.tiles = on;
     }
 
     pub fn height(&self) -> u32 {
@@ -565,6 +579,34 @@ fn set_up(
         });
 }
 
+/// Rows per band, the unit of parallel work (the `tiles` view shows them).
+pub const BAND_ROWS: u32 = BAND as u32;
+
+/// The colours of threads 0, 1, 2, … in the `tiles` view (then again).
+pub const THREAD_COLORS: [[u8; 3]; 6] = [
+    [230, 30, 30],
+    [30, 160, 230],
+    [40, 200, 60],
+    [240, 200, 0],
+    [170, 60, 230],
+    [250, 120, 20],
+];
+
+/// The `tiles` view's mark on a band rendered by `thread`: 40% of the
+/// thread's colour over the picture, and a dark top row.
+fn tint_band(band: &mut Band<'_>, thread: usize) {
+    let c = THREAD_COLORS[thread % THREAD_COLORS.len()].map(u16::from);
+    for (i, p) in band.color.iter_mut().enumerate() {
+        if i < band.width {
+            *p = [0, 0, 0, 255];
+            continue;
+        }
+        for k in 0..3 {
+            p[k] = ((u16::from(p[k]) * 3 + c[k] * 2 + 2) / 5) as u8;
+        }
+    }
+}
+
 /// Rasterizes the bins, one band of rows per task.
 fn rasterize(
     frame: &Frame,
@@ -595,6 +637,7 @@ fn rasterize(
             };
             let rows = band.depth.len() / width;
             let rect = [0, band.y0, width as i32, band.y0 + rows as i32];
+            let tiles = frame.tiles;
             for entry in bins.band(b) {
                 match entry.get() {
                     bin::Item::Clear(i) => {
@@ -609,6 +652,9 @@ fn rasterize(
                         raster::triangle(tri, shader, &out.planes, &mut band, rect);
                     }
                 }
+            }
+            if tiles {
+                tint_band(&mut band, rayon::current_thread_index().unwrap_or(0));
             }
         });
 }

@@ -361,6 +361,8 @@ pub struct RenderOptions {
     /// A learning view of the camera's picture (not of shadow buffers or
     /// rendered cube maps, which stay as they are).
     pub view: Option<FragmentView>,
+    /// The `tiles` view over the picture (`Frame::show_tiles`).
+    pub tiles: bool,
 }
 
 impl Default for RenderOptions {
@@ -372,6 +374,7 @@ impl Default for RenderOptions {
             zoom: 1.0,
             textures: TextureOverride::default(),
             view: None,
+            tiles: false,
         }
     }
 }
@@ -485,6 +488,7 @@ impl Scene {
     ) -> Result<()> {
         let (width, height) = options.size.unwrap_or(self.size);
         frame.reset(width, height)?;
+        frame.show_tiles(options.tiles);
         let dynamic = self.dynamic_maps(options.frame, renderer)?;
         let background = options.view.and_then(FragmentView::clear_color);
         frame.clear(Clear::color_and_depth(
