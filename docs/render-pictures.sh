@@ -49,5 +49,7 @@ rm examples/.acne-no-bias.toml
 for scene in quad_fakesphere cube_t0 floor_nearest floor_linear floor_mipmap floor_mandrill_mipmap wrap_modes sphere_modulate cylinder_wrap spheremap_env cubemap_reflect shadow_planar shadow_map; do
   render "examples/reference/$scene.toml" -o "$out/reference-$scene.png"
 done
+# The lecture's figures.
+"$baft" explain perspective -o "$out/explain-perspective.png"; echo "  $out/explain-perspective.png"
 # The speed chart is drawn from a saved run of bench/compare.sh (it is not rendered by baft).
 python3 bench/chart.py bench/results/2026-12-13b.txt "$out/speed.png"; echo "  $out/speed.png"

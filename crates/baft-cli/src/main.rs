@@ -10,6 +10,7 @@ use clap::{Parser, Subcommand};
 mod animate;
 mod bench;
 mod cubemap;
+mod explain;
 mod render;
 mod view;
 
@@ -41,6 +42,8 @@ enum Command {
     Animate(animate::Args),
     /// Time a scene frame after frame: frames/s, Mpixels/s and the time per stage.
     Bench(bench::Args),
+    /// Draw one of the lecture's figures with baft's own pipeline.
+    Explain(explain::Args),
 }
 
 /// Parses `WxH`.
@@ -65,6 +68,7 @@ fn run(cli: Cli) -> baft::Result<()> {
         Command::View(args) => view::run(args),
         Command::Animate(args) => animate::run(args),
         Command::Bench(args) => bench::run(args),
+        Command::Explain(args) => explain::run(args),
     }
 }
 

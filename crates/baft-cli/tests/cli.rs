@@ -545,3 +545,21 @@ fn the_fragment_views_write_pictures_of_the_scenes_size() {
         );
     }
 }
+
+#[test]
+fn explain_draws_the_perspective_figure_and_names_the_figures() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("perspective.png");
+    let o = baft(&["explain", "perspective", "-o", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let img = image::open(&out).unwrap().to_rgb8();
+    assert_eq!(img.height(), 320);
+    assert!(img.width() > 3 * 320, "three panels");
+    let o = baft(&["explain", "g-of-x", "-o", out.to_str().unwrap()]);
+    assert!(!o.status.success());
+    let msg = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        msg.contains("unknown figure `g-of-x`") && msg.contains("perspective"),
+        "{msg}"
+    );
+}

@@ -68,6 +68,7 @@ macro_rules! named_enum {
 }
 
 pub mod error;
+pub mod explain;
 mod lanes;
 pub mod light;
 pub mod mesh;
