@@ -50,6 +50,8 @@ for scene in quad_fakesphere cube_t0 floor_nearest floor_linear floor_mipmap flo
   render "examples/reference/$scene.toml" -o "$out/reference-$scene.png"
 done
 # The lecture's figures.
-"$baft" explain perspective -o "$out/explain-perspective.png"; echo "  $out/explain-perspective.png"
+for figure in perspective filtering; do
+  "$baft" explain "$figure" -o "$out/explain-$figure.png"; echo "  $out/explain-$figure.png"
+done
 # The speed chart is drawn from a saved run of bench/compare.sh (it is not rendered by baft).
 python3 bench/chart.py bench/results/2026-12-13b.txt "$out/speed.png"; echo "  $out/speed.png"

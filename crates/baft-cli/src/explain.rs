@@ -8,7 +8,8 @@ use baft::explain::Figure;
 #[derive(clap::Args)]
 pub struct Args {
     /// The figure: `perspective` (figures 4–5: perspective-correct | affine |
-    /// difference).
+    /// difference), `filtering` (figures 20–21: magnified and minified under
+    /// NEAREST, LINEAR and trilinear mipmapping).
     pub figure: String,
     /// Where to write the PNG (replaced atomically: never left half-written).
     #[arg(short, long, value_name = "OUT.png")]

@@ -7,7 +7,7 @@ use std::path::Path;
 
 use crate::error::Result;
 use crate::pipeline::{FragmentView, Renderer, Target};
-use crate::scene::{RenderOptions, Scene};
+use crate::scene::{FilterChoice, RenderOptions, Scene, TextureOverride};
 use crate::texture::TexImage;
 
 named_enum! {
@@ -18,6 +18,11 @@ named_enum! {
         /// coordinates stepped linearly across the screen (affine) | the
         /// difference between the two.
         Perspective = "perspective",
+        /// Figures 20–21: the lecture's checkerboard magnified (top) and
+        /// minified (bottom) under NEAREST, LINEAR and trilinear
+        /// mipmapping (LINEAR_MIPMAP_LINEAR), each render enlarged three
+        /// times pixel by pixel.
+        Filtering = "filtering",
     }
 }
 
@@ -25,6 +30,7 @@ named_enum! {
 pub fn draw(figure: Figure, renderer: &Renderer) -> Result<TexImage> {
     match figure {
         Figure::Perspective => perspective(renderer),
+        Figure::Filtering => filtering(renderer),
     }
 }
 
@@ -84,6 +90,93 @@ fn perspective(renderer: &Renderer) -> Result<TexImage> {
     side_by_side(&[&image_of(&correct)?, &image_of(&affine)?, &difference])
 }
 
+/// The scene of the `filtering` figure: the checkerboard (64x64 texels
+/// of 8x8 squares) on a square filling an 80x80 picture, `REPEATS` times
+/// across it (a quarter: magnified 5 times; 32 times: minified 25.6
+/// times, λ ≈ 4.7, where the mip levels are grey).
+fn filtering_scene(repeats: f64) -> String {
+    format!(
+        r#"
+[output]
+size = [80, 80]
+background = [0.0, 0.0, 0.0]
+[camera]
+ortho = {{ left = -1.0, right = 1.0, bottom = -1.0, top = 1.0, near = -1.0, far = 1.0 }}
+[textures.checks]
+procedural = "checkerboard"
+[[objects]]
+name = "square"
+texture = "checks"
+texture_env = "replace"
+blocks = [{{ primitive = "quads", vertices = [
+    {{ position = [-1.0, -1.0], texcoord = [0.0, 0.0] }},
+    {{ position = [1.0, -1.0], texcoord = [{repeats}, 0.0] }},
+    {{ position = [1.0, 1.0], texcoord = [{repeats}, {repeats}] }},
+    {{ position = [-1.0, 1.0], texcoord = [0.0, {repeats}] }},
+] }}]
+"#
+    )
+}
+
+/// How many times the `filtering` figure enlarges each render.
+const ENLARGE: u32 = 3;
+
+fn filtering(renderer: &Renderer) -> Result<TexImage> {
+    let filters = [
+        FilterChoice::Nearest,
+        FilterChoice::Linear,
+        FilterChoice::Trilinear,
+    ];
+    let mut rows = Vec::new();
+    for repeats in [0.25, 32.0] {
+        let scene = Scene::from_str(
+            &filtering_scene(repeats),
+            Path::new("<the filtering figure>"),
+        )?;
+        let mut row = Vec::new();
+        for filter in filters {
+            let options = RenderOptions {
+                textures: TextureOverride {
+                    filter: Some(filter),
+                    ..TextureOverride::default()
+                },
+                ..RenderOptions::default()
+            };
+            row.push(enlarge(
+                &image_of(&scene.render(&options, renderer)?)?,
+                ENLARGE,
+            )?);
+        }
+        rows.push(side_by_side(&row.iter().collect::<Vec<_>>())?);
+    }
+    one_above_another(&rows.iter().collect::<Vec<_>>())
+}
+
+/// `image` with every pixel a `k`x`k` square.
+fn enlarge(image: &TexImage, k: u32) -> Result<TexImage> {
+    let (w, h) = (image.width() * k, image.height() * k);
+    let texels = (0..h)
+        .flat_map(|y| (0..w).map(move |x| (x / k, y / k)))
+        .map(|(x, y)| image.texels()[(y * image.width() + x) as usize])
+        .collect();
+    TexImage::new(w, h, texels)
+}
+
+/// Panels of one width one above another, `GAP` white rows between them.
+fn one_above_another(panels: &[&TexImage]) -> Result<TexImage> {
+    let w = panels[0].width();
+    debug_assert!(panels.iter().all(|p| p.width() == w));
+    let h = panels.iter().map(|p| p.height()).sum::<u32>() + GAP * (panels.len() as u32 - 1);
+    let mut texels = Vec::with_capacity((w * h) as usize);
+    for (k, panel) in panels.iter().enumerate() {
+        if k > 0 {
+            texels.extend(std::iter::repeat_n([255u8; 4], (GAP * w) as usize));
+        }
+        texels.extend_from_slice(panel.texels());
+    }
+    TexImage::new(w, h, texels)
+}
+
 /// A target's colour buffer as an image.
 fn image_of(target: &Target) -> Result<TexImage> {
     TexImage::new(target.width(), target.height(), target.pixels().to_vec())
@@ -109,6 +202,60 @@ fn side_by_side(panels: &[&TexImage]) -> Result<TexImage> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The filtering figure: magnified, NEAREST keeps the checks' hard
+    /// edges (two colours) where LINEAR blends them (many); minified,
+    /// NEAREST and LINEAR alias (still near-black and near-yellow texels
+    /// side by side) where the mipmap averages them to one even colour.
+    #[test]
+    fn the_filtering_figure_shows_what_each_filter_does() {
+        let renderer = Renderer::new(1).unwrap();
+        let figure = draw(Figure::Filtering, &renderer).unwrap();
+        let side = 80 * ENLARGE;
+        assert_eq!(
+            (figure.width(), figure.height()),
+            (3 * side + 2 * GAP, 2 * side + GAP)
+        );
+        let panel = |row: u32, col: u32| {
+            let (x0, y0) = (col * (side + GAP), row * (side + GAP));
+            let mut colours = std::collections::BTreeSet::new();
+            let mut spread = 0u8;
+            for y in (y0..y0 + side).step_by(ENLARGE as usize) {
+                for x in (x0..x0 + side).step_by(ENLARGE as usize) {
+                    let t = figure.texels()[(y * figure.width() + x) as usize];
+                    colours.insert(t);
+                    spread = spread.max(t[1]);
+                }
+            }
+            (colours.len(), spread)
+        };
+        let (nearest, linear) = (panel(0, 0).0, panel(0, 1).0);
+        assert_eq!(
+            nearest, 2,
+            "magnified NEAREST: the two colours of the checks"
+        );
+        assert!(linear > 10, "magnified LINEAR blends: {linear} colours");
+        // Minified: green (0 in the black checks, 255 in the yellow ones)
+        // still reaches both ends without mipmaps, not with them.
+        let min_range = |col: u32| {
+            let (x0, y0) = (col * (side + GAP), side + GAP);
+            let greens: Vec<u8> = (y0..y0 + side)
+                .flat_map(|y| (x0..x0 + side).map(move |x| (x, y)))
+                .map(|(x, y)| figure.texels()[(y * figure.width() + x) as usize][1])
+                .collect();
+            (*greens.iter().min().unwrap(), *greens.iter().max().unwrap())
+        };
+        let (lo, hi) = min_range(0);
+        assert!(
+            lo < 30 && hi > 225,
+            "minified NEAREST aliases: greens {lo}..{hi}"
+        );
+        let (lo, hi) = min_range(2);
+        assert!(
+            hi - lo < 40,
+            "minified trilinear is even: greens {lo}..{hi}"
+        );
+    }
 
     #[test]
     fn the_perspective_figure_is_correct_affine_and_their_difference() {
