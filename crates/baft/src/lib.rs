@@ -76,6 +76,8 @@ pub mod output;
 pub mod pipeline;
 pub mod scene;
 pub mod shadow;
+#[cfg(test)]
+mod test_util;
 pub mod texture;
 pub mod transform;
 

@@ -184,6 +184,11 @@ fn the_depth_view_is_linear_in_eye_distance() {
 /// A checkered square 3 units in front of a perspective camera, turned
 /// `tilt` degrees about x, rendered with `view`.
 fn square(tilt: f64, view: Option<FragmentView>) -> Target {
+    square_with(tilt, view, &Renderer::new(1).unwrap())
+}
+
+/// [`square`] rendered by `renderer`.
+fn square_with(tilt: f64, view: Option<FragmentView>, renderer: &Renderer) -> Target {
     let scene = common::load_text(&format!(
         "[output]\nsize = [96, 96]\nbackground = [0.0, 0.0, 1.0]\n\
          [camera]\nperspective = {{ fovy = 60.0, near = 0.5, far = 10.0 }}\n\
@@ -201,7 +206,7 @@ fn square(tilt: f64, view: Option<FragmentView>) -> Target {
         view,
         ..RenderOptions::default()
     };
-    scene.render(&options, &Renderer::new(1).unwrap()).unwrap()
+    scene.render(&options, renderer).unwrap()
 }
 
 /// Pixels whose colours differ between two pictures.
@@ -241,6 +246,10 @@ fn the_affine_view_differs_only_under_perspective() {
         covered(&square(-60.0, None)),
         covered(&square(-60.0, affine))
     );
+    // The fast path draws the affine planes as the reference path does.
+    let reference = Renderer::new(1).unwrap().with_fast_paths(false);
+    let slow = square_with(-60.0, affine, &reference);
+    assert_eq!(square(-60.0, affine).pixels(), slow.pixels());
 }
 
 /// The overdraw view counts the fragments of each pixel, hidden ones too:

@@ -47,7 +47,10 @@ impl FastPath {
             && shader.shadows.is_empty()
             && shader.blend.is_none()
             && shader.color_mask == [true; 4]
-            && shader.view.is_none()
+            // The `affine` view is in the planes setup makes: the fast
+            // path draws it as it is.
+            && shader.color_view.is_none()
+            && !shader.overdraw
             && shader.units.len() <= 1;
         if !plain {
             return None;

@@ -160,8 +160,11 @@ pub(crate) struct Shader<'f> {
     pub color_mask: [bool; 4],
     /// Number of interpolated varyings.
     pub varyings: usize,
-    /// A learning view: what fragments write instead of their colour.
-    pub view: Option<FragmentView>,
+    /// A learning view that writes its own colour in place of the
+    /// fragment's (`FragmentView::replaces_color`).
+    pub color_view: Option<FragmentView>,
+    /// The `overdraw` view: fragments are counted, not shaded.
+    pub overdraw: bool,
     /// Where the eye-space normal sits among the varyings, if it is
     /// interpolated.
     pub normal: Option<usize>,
@@ -191,11 +194,13 @@ impl<'f> Shader<'f> {
                     )?),
                 };
                 let p = &unit.sampler;
-                let needs_lod = !matches!(
-                    (p.mag_filter, p.min_filter),
-                    (MagFilter::Nearest, MinFilter::Nearest)
-                        | (MagFilter::Linear, MinFilter::Linear)
-                );
+                // The `mip` view shows λ even where the filters ignore it.
+                let needs_lod = state.view == Some(FragmentView::MipLevel)
+                    || !matches!(
+                        (p.mag_filter, p.min_filter),
+                        (MagFilter::Nearest, MinFilter::Nearest)
+                            | (MagFilter::Linear, MinFilter::Linear)
+                    );
                 // GL clamps TEXTURE_ENV_COLOR to [0, 1] when it is set (§3.8.13).
                 let env = TexEnv {
                     color: unit.env.color.clamp(Vec4::ZERO, Vec4::ONE),
@@ -241,7 +246,8 @@ impl<'f> Shader<'f> {
             }),
             color_mask: state.color_mask,
             varyings: layout.interpolated,
-            view: state.view,
+            color_view: state.view.filter(|v| v.replaces_color()),
+            overdraw: state.view == Some(FragmentView::Overdraw),
             normal: layout.normal_eye,
             fast: None,
         };

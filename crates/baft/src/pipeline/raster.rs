@@ -239,8 +239,7 @@ fn quad(
         for k in 0..4 {
             coords[u][k] = unit.coords(&var[k]);
         }
-        // The `mip` view shows λ even where the filters ignore it.
-        if unit.needs_lod || shader.view == Some(super::FragmentView::MipLevel) {
+        if unit.needs_lod {
             lod[u] = unit.lod(&coords[u]);
         }
     }
@@ -255,7 +254,7 @@ fn quad(
         }
         let (x, y) = (qx + dx, qy + dy);
         let index = (y - band.y0) as usize * band.width + x as usize;
-        if shader.view == Some(super::FragmentView::Overdraw) {
+        if shader.overdraw {
             // Every fragment counts, hidden or not; nothing else is written.
             band.color[index] = overdrawn(band.color[index]);
             continue;
@@ -312,7 +311,7 @@ fn quad(
         if let Some(st) = &shader.stencil {
             band.stencil[index] = st.update(band.stencil[index], st.pass);
         }
-        if let Some(view) = shader.view.filter(|v| v.replaces_color()) {
+        if let Some(view) = shader.color_view {
             let normal = shader
                 .normal
                 .map_or(Vec3::ZERO, |at| Vec3::from_slice(&v[at..at + 3]));

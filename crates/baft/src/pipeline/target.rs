@@ -183,16 +183,8 @@ mod tests {
 
     #[test]
     fn rgb_bytes_are_the_pixels_without_alpha() {
-        let mut x = 12345u32;
         for n in 0..14 {
-            let pixels: Vec<[u8; 4]> = (0..n)
-                .map(|_| {
-                    x ^= x << 13;
-                    x ^= x >> 17;
-                    x ^= x << 5;
-                    x.to_le_bytes()
-                })
-                .collect();
+            let pixels = crate::test_util::noise_texels(n, n as u32);
             let mut out = vec![0u8; n * 3];
             rgb8(&pixels, &mut out);
             let want: Vec<u8> = pixels.iter().flat_map(|p| [p[0], p[1], p[2]]).collect();

@@ -166,7 +166,12 @@ pub struct Sampler<'t> {
     /// Whether every level's width, and every level's height, is a power
     /// of two (REPEAT then wraps indices with a mask).
     pow2: [bool; 2],
+    /// What the vector sampler runs for this state (`choose_kernel`).
+    kernel: LevelsKernel<'t>,
 }
+
+/// [`Sampler::sample_levels`]'s code for one state.
+type LevelsKernel<'t> = for<'a> fn(&'a Sampler<'t>, F, F, Choice) -> [F; 4];
 
 /// Channels the vector sampler need not compute. With REPEAT on both axes
 /// no lane reads the border colour, and then a format that stores alpha
@@ -211,6 +216,7 @@ impl<'t> Sampler<'t> {
                 opaque: matches!(format, Format::Rgb | Format::Luminance),
             };
         }
+        sampler.choose_kernel();
         Some(sampler)
     }
 
@@ -259,7 +265,7 @@ impl<'t> Sampler<'t> {
             levels.iter().all(|l| l.width.count_ones() == 1),
             levels.iter().all(|l| l.height.count_ones() == 1),
         ];
-        Some(Sampler {
+        let mut sampler = Sampler {
             levels,
             wrap_s: params.wrap_s,
             wrap_t: params.wrap_t,
@@ -282,7 +288,10 @@ impl<'t> Sampler<'t> {
             c,
             channels: Channels::default(),
             pow2,
-        })
+            kernel: Sampler::sample_levels_any,
+        };
+        sampler.choose_kernel();
+        Some(sampler)
     }
 
     /// The base level's width and height, the scale from (s, t) to texel
@@ -590,16 +599,26 @@ impl Sampler<'_> {
     }
 
     /// Filters each quad's level(s) as `choice` says.
+    #[inline]
     fn sample_levels(&self, s: F, t: F, choice: Choice) -> [F; 4] {
-        if self.pow2 == [true; 2] && (self.wrap_s, self.wrap_t) == (Wrap::Repeat, Wrap::Repeat) {
+        (self.kernel)(self, s, t, choice)
+    }
+
+    /// The code [`Sampler::sample_levels`] runs for this sampler's state,
+    /// chosen once: the REPEAT/power-of-two kernel made for its channels,
+    /// or the general code.
+    fn choose_kernel(&mut self) {
+        let repeat = (self.wrap_s, self.wrap_t) == (Wrap::Repeat, Wrap::Repeat);
+        self.kernel = if !(repeat && self.pow2 == [true; 2]) {
+            Sampler::sample_levels_any
+        } else {
             match (self.channels.grey, self.channels.opaque) {
-                (false, false) => return self.repeat_pow2::<false, false>(s, t, choice),
-                (false, true) => return self.repeat_pow2::<false, true>(s, t, choice),
-                (true, false) => return self.repeat_pow2::<true, false>(s, t, choice),
-                (true, true) => return self.repeat_pow2::<true, true>(s, t, choice),
+                (false, false) => Sampler::repeat_pow2::<false, false>,
+                (false, true) => Sampler::repeat_pow2::<false, true>,
+                (true, false) => Sampler::repeat_pow2::<true, false>,
+                (true, true) => Sampler::repeat_pow2::<true, true>,
             }
-        }
-        self.sample_levels_any(s, t, choice)
+        };
     }
 
     /// [`Sampler::sample_levels`] for every state.
@@ -760,18 +779,7 @@ impl Sampler<'_> {
             let top = t01[c] + (t11[c] - t01[c]) * alpha;
             bottom + (top - bottom) * beta
         };
-        let r = lerp(0);
-        let [g, b] = if self.channels.grey {
-            [r; 2]
-        } else {
-            [lerp(1), lerp(2)]
-        };
-        let a = if self.channels.opaque {
-            F::splat(OPAQUE_ALPHA)
-        } else {
-            lerp(3)
-        };
-        [r, g, b, a]
+        self.channels.rgba(|shift| lerp((shift / 8) as usize))
     }
 
     /// Texels (i, j) of levels `lv` (quad k's lanes from its level) as red,
@@ -782,18 +790,7 @@ impl Sampler<'_> {
     fn fetch_lanes(&self, lv: &Levels<'_, '_>, i: I, j: I) -> [F; 4] {
         if self.wrap_s == Wrap::Repeat && self.wrap_t == Wrap::Repeat {
             let words = lv.gather(j * lv.width + i);
-            let r = unpack_lanes(words, 0);
-            let [g, b] = if self.channels.grey {
-                [r; 2]
-            } else {
-                [unpack_lanes(words, 8), unpack_lanes(words, 16)]
-            };
-            let a = if self.channels.opaque {
-                F::splat(OPAQUE_ALPHA)
-            } else {
-                unpack_lanes(words, 24)
-            };
-            return [r, g, b, a];
+            return self.channels.rgba(|shift| unpack_lanes(words, shift));
         }
         let zero = I::splat(0);
         let inside =
@@ -933,6 +930,19 @@ fn gather8(quads: &[&Level<'_>; QUADS], one: bool, lanes: &[i32; 8]) -> [i32; 8]
     {
         let _ = one;
         std::array::from_fn(|l| i32::from_le_bytes(quads[quad(l)].texels[lanes[l] as usize]))
+    }
+}
+
+impl Channels {
+    /// [`rgba`] for these channels, known when the sampler is made.
+    #[inline(always)]
+    fn rgba(self, channel: impl Fn(u32) -> F) -> [F; 4] {
+        match (self.grey, self.opaque) {
+            (false, false) => rgba::<false, false>(channel),
+            (false, true) => rgba::<false, true>(channel),
+            (true, false) => rgba::<true, false>(channel),
+            (true, true) => rgba::<true, true>(channel),
+        }
     }
 }
 
@@ -1349,15 +1359,7 @@ mod tests {
     /// A texture of `w`x`h` texels of pseudo-random colours, with a box
     /// mip chain.
     fn noise_texture_as(format: Format, w: u32, h: u32, seed: u32) -> Texture {
-        let mut x = seed.wrapping_mul(2654435761).wrapping_add(1);
-        let texels = (0..w * h)
-            .map(|_| {
-                x ^= x << 13;
-                x ^= x >> 17;
-                x ^= x << 5;
-                x.to_le_bytes()
-            })
-            .collect();
+        let texels = crate::test_util::noise_texels((w * h) as usize, seed);
         Texture::new(format, TexImage::new(w, h, texels).unwrap()).with_box_mipmaps()
     }
 
