@@ -39,6 +39,7 @@ render examples/reference/floor_mipmap.toml -o "$out/view-perspective.png"
 render examples/reference/floor_mipmap.toml --view affine -o "$out/view-affine.png"
 render examples/spot.toml --view overdraw -o "$out/view-overdraw.png"
 render examples/spot.toml --view normals -o "$out/view-normals.png"
+render examples/clipping.toml --view wireframe -o "$out/view-wireframe.png"
 # Which thread takes which band differs from run to run: this picture does too.
 render examples/spot.toml --view tiles --threads 2 -o "$out/view-tiles.png"
 # The same scene without depth bias, to show the acne it prevents.

@@ -32,7 +32,9 @@ pub struct Args {
     /// pixel reads, as colour bands), `affine` (the picture with texture
     /// coordinates interpolated linearly on the screen: the lecture's
     /// figure 4), `overdraw` (fragments per pixel, hidden ones too),
-    /// `normals` (the eye-space normal as (n + 1)/2 in RGB), `tiles` (the
+    /// `normals` (the eye-space normal as (n + 1)/2 in RGB), `wireframe`
+    /// (the triangles' edges over the picture, yellow, and the edges
+    /// clipping made, magenta), `tiles` (the
     /// bands of rows tinted by the thread that rendered each),
     /// `depth` (eye distance, near black, far light grey),
     /// `shadow-map[=N]` (the depth buffer of

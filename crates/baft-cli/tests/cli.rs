@@ -510,6 +510,7 @@ fn the_fragment_views_write_pictures_of_the_scenes_size() {
         ("affine", 20),
         ("overdraw", 2),
         ("depth", 20),
+        ("wireframe", 20),
     ] {
         let out = dir.path().join(format!("{view}.png"));
         let o = baft(&[

@@ -372,3 +372,94 @@ fn the_tiles_view_tints_each_band_by_its_thread() {
         }
     }
 }
+
+/// A flat grey triangle drawn with `view` (window coordinates, an
+/// orthographic camera over the 64x48 target), culling back faces.
+fn triangle_target(corners: [(f32, f32); 3], view: Option<FragmentView>) -> Target {
+    let mut state = DrawState::new(W, H);
+    state.projection = transform::ortho(0.0, f64::from(W), 0.0, f64::from(H), -1.0, 1.0).unwrap();
+    state.cull = Some(baft::pipeline::CullFace::Back);
+    state.view = view;
+    let vertices = corners.map(|(x, y)| Vertex::new(x, y, 0.0).color(Vec4::splat(0.5)));
+    let mut target = Target::new(W, H).unwrap();
+    target.clear_color(Vec4::new(0.0, 0.0, 1.0, 1.0));
+    let mut frame = Frame::for_target(&target);
+    frame.draw(&state, Primitive::Triangles, &vertices);
+    Renderer::new(1)
+        .unwrap()
+        .render(&frame, &mut target)
+        .unwrap();
+    target
+}
+
+/// The wireframe view draws a triangle's edges over the picture and the
+/// edge clipping made (here along the left plane, x = 0 in the window)
+/// in its own colour; everywhere else it is the picture. A triangle wholly
+/// inside has no clipped edge, and a culled one no edges at all.
+#[test]
+fn the_wireframe_view_marks_the_edges_clipping_made() {
+    use baft::pipeline::WIREFRAME_COLORS;
+    let rgb = |t: &Target, x: u32, y: u32| {
+        let p = t.pixel(x, H - 1 - y);
+        [p[0], p[1], p[2]]
+    };
+    let count = |t: &Target, c: [u8; 3]| {
+        (0..W)
+            .flat_map(|x| (0..H).map(move |y| (x, y)))
+            .filter(|&(x, y)| rgb(t, x, y) == c)
+            .count()
+    };
+    let [edge, made] = WIREFRAME_COLORS;
+
+    // Counter-clockwise, its left part cut off by x = 0 between the bottom
+    // edge (y = 8.5, through pixel centres) and the hypotenuse, which meets
+    // x = 0 at y = 38.5 − 30·20/70 ≈ 29.9.
+    let crossing = [(-20.0, 8.5), (50.0, 8.5), (-20.0, 38.5)];
+    let picture = triangle_target(crossing, None);
+    let wire = triangle_target(crossing, Some(FragmentView::Wireframe));
+    for y in 9..29 {
+        assert_eq!(rgb(&wire, 0, y), made, "column 0, row {y}");
+    }
+    assert_eq!(rgb(&wire, 30, 8), edge, "the bottom edge");
+    assert_eq!(rgb(&wire, 20, 21), edge, "the hypotenuse at x = 20");
+    // Off the edges, the picture.
+    for (x, y) in [(5, 12), (20, 14), (40, 40), (60, 2)] {
+        assert_eq!(rgb(&wire, x, y), rgb(&picture, x, y), "pixel ({x}, {y})");
+    }
+    let clipped = count(&wire, made);
+    assert!(
+        (20..=23).contains(&clipped),
+        "{clipped} pixels of the clipped edge"
+    );
+    // Every marked pixel is on an edge: the bottom, the hypotenuse or x = 0.
+    let hypotenuse = |x: f32, y: f32| (3.0 * x + 7.0 * y - 209.5).abs() / 58f32.sqrt();
+    for x in 0..W {
+        for y in 0..H {
+            let c = rgb(&wire, x, y);
+            if c == edge || c == made {
+                let (cx, cy) = (x as f32 + 0.5, y as f32 + 0.5);
+                let near = (cy - 8.5).abs() <= 1.0 || hypotenuse(cx, cy) <= 1.0 || cx <= 1.0;
+                assert!(near, "({x}, {y}) is marked off every edge");
+            }
+        }
+    }
+
+    let inside = [(10.0, 8.0), (50.0, 8.0), (10.0, 38.0)];
+    let wire = triangle_target(inside, Some(FragmentView::Wireframe));
+    assert_eq!(
+        count(&wire, made),
+        0,
+        "a triangle inside has no clipped edge"
+    );
+    // 40 columns of the bottom and the hypotenuse, 30 rows of the left.
+    let edges = count(&wire, edge);
+    assert!((105..=110).contains(&edges), "{edges} edge pixels");
+
+    let clockwise = [(10.0, 8.0), (10.0, 38.0), (50.0, 8.0)];
+    let wire = triangle_target(clockwise, Some(FragmentView::Wireframe));
+    assert_eq!(
+        count(&wire, edge) + count(&wire, made),
+        0,
+        "culled: no edges"
+    );
+}

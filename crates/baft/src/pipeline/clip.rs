@@ -53,6 +53,10 @@ pub(crate) fn outcode(c: Vec4) -> u8 {
 pub(crate) struct Polygon {
     pub verts: [ClipVertex; MAX_CLIPPED],
     pub len: usize,
+    /// Bit i set where the edge from vertex i to vertex i + 1 was made by
+    /// clipping (it runs along a clip plane) rather than being part of an
+    /// edge of the triangle: the `wireframe` view draws it apart.
+    made: u16,
 }
 
 impl Polygon {
@@ -60,16 +64,25 @@ impl Polygon {
         Polygon {
             verts: [*fill; MAX_CLIPPED],
             len: 0,
+            made: 0,
         }
     }
 
-    fn push(&mut self, v: ClipVertex) {
+    /// Appends `v`, the edge from it to the next vertex made by clipping
+    /// where `made`.
+    fn push(&mut self, v: ClipVertex, made: bool) {
+        self.made |= u16::from(made) << self.len;
         self.verts[self.len] = v;
         self.len += 1;
     }
 
     pub fn vertices(&self) -> &[ClipVertex] {
         &self.verts[..self.len]
+    }
+
+    /// Whether the edge from vertex `i` to the next was made by clipping.
+    pub fn edge_made_by_clipping(&self, i: usize) -> bool {
+        self.made & (1 << i) != 0
     }
 }
 
@@ -110,7 +123,7 @@ pub(crate) fn clip_triangle(tri: [&ClipVertex; 3], nvar: usize) -> Clipped {
 fn clip_straddling(tri: [&ClipVertex; 3], crossed: u8, nvar: usize) -> Clipped {
     let mut poly = Polygon::empty(tri[0]);
     for v in tri {
-        poly.push(*v);
+        poly.push(*v, false);
     }
     for plane in 0..6 {
         if crossed & (1 << plane) == 0 {
@@ -135,8 +148,10 @@ fn clip_polygon(poly: &Polygon, plane: usize, nvar: usize) -> Polygon {
         let db = distances(b.clip)[plane];
         let a_in = da >= 0.0;
         let b_in = db >= 0.0;
+        let made = poly.edge_made_by_clipping(i);
         if a_in {
-            out.push(*a);
+            // What is kept of the edge a → b is still (part of) that edge.
+            out.push(*a, made);
         }
         if a_in != b_in {
             // Each plane adds at most one vertex to a convex polygon, so a
@@ -144,7 +159,11 @@ fn clip_polygon(poly: &Polygon, plane: usize, nvar: usize) -> Polygon {
             debug_assert!(out.len < MAX_CLIPPED);
             // Always from the inside vertex to the outside one (watertight).
             let (inside, outside, d_in, d_out) = if a_in { (a, b, da, db) } else { (b, a, db, da) };
-            out.push(lerp_vertex(inside, outside, d_in / (d_in - d_out), nvar));
+            let new = lerp_vertex(inside, outside, d_in / (d_in - d_out), nvar);
+            // Leaving the inside, the polygon runs along the plane to where
+            // it comes back in: an edge clipping made. Coming back in, it
+            // follows the rest of a → b.
+            out.push(new, if a_in { true } else { made });
         }
     }
     out
@@ -239,5 +258,48 @@ mod tests {
             .filter(|c| **c != p.clip && second.contains(c))
             .collect();
         assert_eq!(shared.len(), 1, "{first:?} {second:?}");
+    }
+
+    /// Whether `p` lies on the line through `a` and `b` (in 4D).
+    fn on_line(p: Vec4, a: Vec4, b: Vec4) -> bool {
+        let d = b - a;
+        let t = (p - a).dot(d) / d.dot(d);
+        (a + t * d - p).length() < 1e-4
+    }
+
+    #[test]
+    fn edges_made_by_clipping_lie_on_a_plane_and_the_others_on_the_triangle() {
+        let triangles = [
+            // Across x = w only.
+            [(0.0, 0.0), (3.0, 0.0), (0.0, 0.5)],
+            // Across a corner (x = w and y = w) and x = −w.
+            [(-2.0, -0.5), (2.5, 2.5), (0.3, -0.6)],
+            // Around the whole view volume: four planes cut it.
+            [(-4.0, -4.0), (6.0, -4.0), (-4.0, 6.0)],
+        ];
+        for corners in triangles {
+            let [a, b, c] = corners.map(|(x, y)| vertex(x, y, 0.0, 1.0, 0.0));
+            let Clipped::Polygon(poly) = clip_triangle([&a, &b, &c], 0) else {
+                panic!("{corners:?} straddles the view volume");
+            };
+            let vs = poly.vertices();
+            let mut made = 0;
+            for i in 0..vs.len() {
+                let (p, q) = (vs[i].clip, vs[(i + 1) % vs.len()].clip);
+                if poly.edge_made_by_clipping(i) {
+                    made += 1;
+                    let on_plane = (0..6)
+                        .any(|k| distances(p)[k].abs() < 1e-5 && distances(q)[k].abs() < 1e-5);
+                    assert!(on_plane, "{corners:?}: edge {i} {p} → {q} is on no plane");
+                } else {
+                    let edges = [(a.clip, b.clip), (b.clip, c.clip), (c.clip, a.clip)];
+                    let on_edge = edges
+                        .iter()
+                        .any(|&(e0, e1)| on_line(p, e0, e1) && on_line(q, e0, e1));
+                    assert!(on_edge, "{corners:?}: edge {i} {p} → {q} is on no edge");
+                }
+            }
+            assert!(made >= 1, "{corners:?}: clipping made no edge");
+        }
     }
 }

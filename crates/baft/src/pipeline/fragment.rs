@@ -138,7 +138,10 @@ pub(crate) fn view_color(
             };
             rgb.extend(1.0)
         }
-        FragmentView::Affine | FragmentView::Overdraw | FragmentView::Normals => {
+        FragmentView::Affine
+        | FragmentView::Overdraw
+        | FragmentView::Normals
+        | FragmentView::Wireframe => {
             unreachable!("the {} view writes no colour of its own here", view.name())
         }
     }

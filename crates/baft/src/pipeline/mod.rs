@@ -31,6 +31,7 @@ mod raster;
 mod setup;
 mod target;
 mod vertex;
+mod wire;
 
 pub use state::{
     AlphaTest, Blend, BlendFactor, CompareFunc, CullFace, DepthState, DrawState, FragmentView,
@@ -40,6 +41,7 @@ pub use state::{
 };
 pub use target::{MAX_TARGET_PIXELS, MAX_TARGET_SIZE, Target, check_size};
 pub use vertex::Vertex;
+pub use wire::WIREFRAME_COLORS;
 
 use std::ops::Range;
 use std::sync::{Arc, Mutex};
@@ -327,6 +329,8 @@ struct SetupJob {
 struct SetupOut {
     triangles: Vec<Triangle>,
     planes: Vec<Plane>,
+    /// The `wireframe` view's edges.
+    edges: Vec<wire::WireEdge>,
 }
 
 /// Memory a renderer keeps between frames.
@@ -464,6 +468,9 @@ impl Renderer {
                 shader
             }));
             rasterize(frame, outs, &scratch.bins, &shaders, target);
+            if outs.iter().any(|o| !o.edges.is_empty()) {
+                wire::draw(outs.iter().flat_map(|o| o.edges.iter().copied()), target);
+            }
             scratch.shaders = recycle(shaders);
             times.raster = binning_done.elapsed();
         });
@@ -544,8 +551,10 @@ fn set_up(
         .for_each(|(out, job)| {
             out.triangles.clear();
             out.planes.clear();
+            out.edges.clear();
             let draw = &draws[job.draw];
             let state = &draw.state;
+            let wireframe = state.view == Some(FragmentView::Wireframe);
             let layout = Layout::new(state);
             let setup = Setup::new(state, layout, frame.width, frame.height);
             let flat = state.shade_model == ShadeModel::Flat;
@@ -573,8 +582,19 @@ fn set_up(
                     corners
                 };
                 let clipped = clip::clip_triangle(tri, layout.total);
-                let SetupOut { triangles, planes } = &mut *out;
-                setup.clipped(job.draw as u32, tri, clipped, planes, |t| triangles.push(t));
+                let SetupOut {
+                    triangles,
+                    planes,
+                    edges,
+                } = &mut *out;
+                let before = triangles.len();
+                setup.clipped(job.draw as u32, tri, &clipped, planes, |t| {
+                    triangles.push(t)
+                });
+                // The outline of what is drawn: not of culled triangles.
+                if wireframe && triangles.len() > before {
+                    setup.outline(tri, &clipped, edges);
+                }
             }
         });
 }

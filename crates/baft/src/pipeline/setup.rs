@@ -23,6 +23,7 @@ use super::clip::Clipped;
 use super::state::{CullFace, DrawState, FrontFace};
 use super::target::MAX_TARGET_SIZE;
 use super::vertex::{COLOR, ClipVertex, Layout};
+use super::wire::WireEdge;
 
 /// Sub-pixel precision of vertex positions (llvmpipe's `FIXED_ORDER` is
 /// also 8). Positions after clipping lie in the viewport, whose corners are
@@ -146,6 +147,22 @@ impl<'s> Setup<'s> {
         }
     }
 
+    /// Perspective division and the viewport transformation of `cv`.
+    #[inline(always)]
+    fn window(&self, cv: &ClipVertex) -> Screen {
+        let (half_w, half_h) = self.half;
+        let (cx, cy) = self.centre;
+        let inv_w = 1.0 / cv.clip.w;
+        let ndc = cv.clip.truncate() * inv_w;
+        Screen {
+            x: cx + ndc.x * half_w,
+            // Window y is up (GL); rows are counted from the top.
+            y: self.target_height - (cy + ndc.y * half_h),
+            z: self.zo + ndc.z * self.zs,
+            inv_w,
+        }
+    }
+
     /// Sets up triangle `v` (already inside the view volume), appending its
     /// varying planes to `planes`. `None` if it is culled, degenerate or
     /// covers no pixel of the target.
@@ -158,20 +175,7 @@ impl<'s> Setup<'s> {
         v: [&ClipVertex; 3],
         planes: &mut Vec<Plane>,
     ) -> Option<Triangle> {
-        let (half_w, half_h) = self.half;
-        let (cx, cy) = self.centre;
-        let (zs, zo) = (self.zs, self.zo);
-        let screen = map3(v, |cv| {
-            let inv_w = 1.0 / cv.clip.w;
-            let ndc = cv.clip.truncate() * inv_w;
-            Screen {
-                x: cx + ndc.x * half_w,
-                // Window y is up (GL); rows are counted from the top.
-                y: self.target_height - (cy + ndc.y * half_h),
-                z: zo + ndc.z * zs,
-                inv_w,
-            }
-        });
+        let screen = map3(v, |cv| self.window(cv));
         if screen
             .iter()
             .any(|s| !(s.x.abs() <= MAX_COORD && s.y.abs() <= MAX_COORD && s.inv_w > 0.0))
@@ -331,11 +335,11 @@ impl<'s> Setup<'s> {
         &self,
         draw: u32,
         tri: [&ClipVertex; 3],
-        clipped: Clipped,
+        clipped: &Clipped,
         planes: &mut Vec<Plane>,
         mut emit: impl FnMut(Triangle),
     ) {
-        match &clipped {
+        match clipped {
             Clipped::Outside => {}
             Clipped::Inside => {
                 if let Some(t) = self.triangle(draw, tri, planes) {
@@ -348,6 +352,38 @@ impl<'s> Setup<'s> {
                     if let Some(t) = self.triangle(draw, [&vs[0], &vs[i], &vs[i + 1]], planes) {
                         emit(t);
                     }
+                }
+            }
+        }
+    }
+
+    /// The edges of a clipped result for the `wireframe` view: the
+    /// triangle's three, or the clipped polygon's outline, each marked with
+    /// whether clipping made it.
+    pub fn outline(&self, tri: [&ClipVertex; 3], clipped: &Clipped, edges: &mut Vec<WireEdge>) {
+        let mut add = |a: &ClipVertex, b: &ClipVertex, made_by_clipping: bool| {
+            let (a, b) = (self.window(a), self.window(b));
+            edges.push(WireEdge {
+                from: (a.x, a.y),
+                to: (b.x, b.y),
+                made_by_clipping,
+            });
+        };
+        match clipped {
+            Clipped::Outside => {}
+            Clipped::Inside => {
+                for i in 0..3 {
+                    add(tri[i], tri[(i + 1) % 3], false);
+                }
+            }
+            Clipped::Polygon(poly) => {
+                let vs = poly.vertices();
+                for i in 0..vs.len() {
+                    add(
+                        &vs[i],
+                        &vs[(i + 1) % vs.len()],
+                        poly.edge_made_by_clipping(i),
+                    );
                 }
             }
         }

@@ -337,6 +337,11 @@ named_enum! {
         /// (n + 1) / 2 in red, green and blue: facing the camera is
         /// (½, ½, 1), pale blue.
         Normals = "normals",
+        /// The picture with the edges of the triangles drawn over it, and
+        /// the edges clipping made along the view volume's planes in a
+        /// colour of their own ([`WIREFRAME_COLORS`](super::WIREFRAME_COLORS)).
+        /// Edges of culled triangles are not drawn; hidden ones are.
+        Wireframe = "wireframe",
     }
 }
 
