@@ -51,7 +51,7 @@ for scene in quad_fakesphere cube_t0 floor_nearest floor_linear floor_mipmap flo
   render "examples/reference/$scene.toml" -o "$out/reference-$scene.png"
 done
 # The lecture's figures.
-for figure in perspective filtering; do
+for figure in perspective g-of-f pipeline subrect cube-layout filtering shadow-buffer; do
   "$baft" explain "$figure" -o "$out/explain-$figure.png"; echo "  $out/explain-$figure.png"
 done
 # The speed chart is drawn from a saved run of bench/compare.sh (it is not rendered by baft).

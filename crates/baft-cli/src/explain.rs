@@ -8,8 +8,14 @@ use baft::explain::Figure;
 #[derive(clap::Args)]
 pub struct Args {
     /// The figure: `perspective` (figures 4–5: perspective-correct | affine |
-    /// difference), `filtering` (figures 20–21: magnified and minified under
-    /// NEAREST, LINEAR and trilinear mipmapping).
+    /// difference), `g-of-f` (figures 7–8: g = f / lerp(b4/a4, 1, f) plotted,
+    /// with dots measured from the rasterizer), `pipeline` (figure 10: one
+    /// triangle through eye space, clipping, pixels and texturing),
+    /// `subrect` (figure 11: sub-rectangles of texture space on polygons),
+    /// `cube-layout` (figure 17: a cube map's six faces unfolded),
+    /// `filtering` (figures 20–21: magnified and minified under NEAREST,
+    /// LINEAR and trilinear mipmapping), `shadow-buffer` (figure 24: the
+    /// camera's view and the light's depth buffer, D and d[i][j] marked).
     pub figure: String,
     /// Where to write the PNG (replaced atomically: never left half-written).
     #[arg(short, long, value_name = "OUT.png")]

@@ -559,8 +559,30 @@ fn explain_draws_the_perspective_figure_and_names_the_figures() {
     let o = baft(&["explain", "g-of-x", "-o", out.to_str().unwrap()]);
     assert!(!o.status.success());
     let msg = String::from_utf8_lossy(&o.stderr);
-    assert!(
-        msg.contains("unknown figure `g-of-x`") && msg.contains("perspective"),
-        "{msg}"
-    );
+    let names = [
+        "perspective",
+        "g-of-f",
+        "pipeline",
+        "subrect",
+        "cube-layout",
+        "filtering",
+        "shadow-buffer",
+    ];
+    assert!(msg.contains("unknown figure `g-of-x`"), "{msg}");
+    for name in names {
+        assert!(msg.contains(name), "{name} is not listed: {msg}");
+    }
+    // Every figure writes a picture (what each shows is tested in the
+    // library).
+    for name in &names[1..] {
+        let out = dir.path().join(format!("{name}.png"));
+        let o = baft(&["explain", name, "-o", out.to_str().unwrap()]);
+        assert!(
+            o.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let img = image::open(&out).unwrap().to_rgb8();
+        assert!(img.width() >= 300 && img.height() >= 300, "{name}");
+    }
 }

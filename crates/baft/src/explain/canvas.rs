@@ -35,8 +35,6 @@ pub(super) fn drawing<T, E: std::fmt::Display>(r: std::result::Result<T, E>) -> 
 /// Where a label's anchor point is on it.
 #[derive(Clone, Copy, Debug)]
 pub(super) enum Anchor {
-    /// The middle of the label's top edge.
-    Top,
     /// The label's centre.
     Centre,
     /// The left end of the label, halfway up.
@@ -63,14 +61,6 @@ impl Canvas {
         Canvas { width, height, rgb }
     }
 
-    pub fn width(&self) -> u32 {
-        self.width
-    }
-
-    pub fn height(&self) -> u32 {
-        self.height
-    }
-
     /// Copies `image` (alpha ignored) with its top-left corner at (x, y);
     /// what falls outside the canvas is cut off.
     pub fn paste(&mut self, image: &TexImage, x: u32, y: u32) {
@@ -83,10 +73,15 @@ impl Canvas {
         }
     }
 
-    /// The colour at (x, y).
-    pub fn at(&self, x: u32, y: u32) -> [u8; 3] {
-        let at = 3 * (y as usize * self.width as usize + x as usize);
-        [self.rgb[at], self.rgb[at + 1], self.rgb[at + 2]]
+    /// Fills the `w`x`h` rectangle with top-left corner (x, y) (cut off
+    /// at the canvas's edges).
+    pub fn fill(&mut self, x: u32, y: u32, w: u32, h: u32, color: [u8; 3]) {
+        for row in y..(y + h).min(self.height) {
+            for col in x..(x + w).min(self.width) {
+                let at = 3 * (row as usize * self.width as usize + col as usize);
+                self.rgb[at..at + 3].copy_from_slice(&color);
+            }
+        }
     }
 
     /// Runs `f` on the whole canvas as a plotters drawing area (pixel
@@ -143,6 +138,11 @@ impl Canvas {
         })
     }
 
+    /// The polygon with corners `points`, filled with `color`.
+    pub fn polygon(&mut self, points: &[(i32, i32)], color: [u8; 3]) -> Result<()> {
+        self.draw(|area| drawing(area.draw(&Polygon::new(points.to_vec(), rgb(color).filled()))))
+    }
+
     /// A filled disc of radius `r` around `c`, outlined in black.
     pub fn dot(&mut self, c: (i32, i32), r: i32, color: [u8; 3]) -> Result<()> {
         self.draw(|area| {
@@ -171,7 +171,6 @@ pub(super) fn rgb([r, g, b]: [u8; 3]) -> RGBColor {
 /// `anchor`.
 pub(super) fn text_style(size: f64, color: [u8; 3], anchor: Anchor) -> TextStyle<'static> {
     let pos = match anchor {
-        Anchor::Top => Pos::new(HPos::Center, VPos::Top),
         Anchor::Centre => Pos::new(HPos::Center, VPos::Center),
         Anchor::Left => Pos::new(HPos::Left, VPos::Center),
     };

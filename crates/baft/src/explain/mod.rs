@@ -8,6 +8,8 @@ mod cube_layout;
 mod filtering;
 mod g_of_f;
 mod perspective;
+mod pipeline;
+mod shadow_buffer;
 mod subrect;
 
 use crate::error::Result;
@@ -39,6 +41,13 @@ named_enum! {
         /// centre of a small scene, unfolded in the lecture's order and
         /// labelled +X … −Z.
         CubeLayout = "cube-layout",
+        /// Figure 24: the camera's view and the light's depth buffer side
+        /// by side, two points' D and d[i][j] marked and compared.
+        ShadowBuffer = "shadow-buffer",
+        /// Figure 10: one triangle followed through the pipeline: eye
+        /// space, clipped in device coordinates, on the screen's pixels,
+        /// rasterized and textured.
+        Pipeline = "pipeline",
     }
 }
 
@@ -50,6 +59,8 @@ pub fn draw(figure: Figure, renderer: &Renderer) -> Result<TexImage> {
         Figure::GOfF => g_of_f::draw(renderer),
         Figure::Subrect => subrect::draw(renderer),
         Figure::CubeLayout => cube_layout::draw(renderer),
+        Figure::ShadowBuffer => shadow_buffer::draw(renderer),
+        Figure::Pipeline => pipeline::draw(renderer),
     }
 }
 
@@ -101,4 +112,36 @@ fn side_by_side(panels: &[&TexImage]) -> Result<TexImage> {
         x0 += panel.width() + GAP;
     }
     TexImage::new(w, h, texels)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every figure draws: a picture of a figure's size, not blank, and
+    /// the same for one thread as for two.
+    #[test]
+    fn every_figure_draws_the_same_on_any_number_of_threads() {
+        let (one, two) = (Renderer::new(1).unwrap(), Renderer::new(2).unwrap());
+        for &figure in Figure::ALL {
+            let a = draw(figure, &one).unwrap();
+            assert!(
+                a.width() >= 300 && a.height() >= 300,
+                "{}: {}x{}",
+                figure.name(),
+                a.width(),
+                a.height()
+            );
+            let mut colours = std::collections::BTreeSet::<[u8; 4]>::new();
+            colours.extend(a.texels());
+            assert!(
+                colours.len() >= 3,
+                "{}: {} colours",
+                figure.name(),
+                colours.len()
+            );
+            let b = draw(figure, &two).unwrap();
+            assert!(a == b, "{} differs with two threads", figure.name());
+        }
+    }
 }

@@ -523,6 +523,27 @@ fn process_vertices(frame: &Frame, processed: &mut Vec<ClipVertex>) {
         });
 }
 
+/// The convex polygon the clipper makes of the triangle with clip
+/// coordinates `tri` (digest §5), each vertex with whether the edge from it
+/// to the next was made by clipping; empty where nothing is left. For the
+/// lecture's `pipeline` figure, which shows the real clipper's output.
+pub(crate) fn clipped_polygon(tri: [Vec4; 3]) -> Vec<(Vec4, bool)> {
+    let [a, b, c] = tri.map(|clip| ClipVertex {
+        clip,
+        ..ClipVertex::ZERO
+    });
+    match clip::clip_triangle([&a, &b, &c], 0) {
+        clip::Clipped::Outside => Vec::new(),
+        clip::Clipped::Inside => tri.iter().map(|&v| (v, false)).collect(),
+        clip::Clipped::Polygon(poly) => poly
+            .vertices()
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (v.clip, poly.edge_made_by_clipping(i)))
+            .collect(),
+    }
+}
+
 /// Assembly, clipping and setup of every draw's triangles, in parallel
 /// chunks; `jobs[k]`'s triangles go to `outs[k]`, jobs in drawing order.
 fn set_up(

@@ -344,6 +344,31 @@ pub struct ObjectDraw {
     pub vertices: Arc<[Vertex]>,
 }
 
+/// The shadow test at one point ([`Scene::shadow_probe`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShadowProbe {
+    /// Where the point is in the camera's picture: window pixels, x right,
+    /// y down.
+    pub pixel: (f32, f32),
+    /// [i][j]: the column and row (counted from the top, as the buffer's
+    /// picture shows it) of the buffer texel the point reads.
+    pub texel: (u32, u32),
+    /// D: the point's pseudo-depth seen from the light (window depth in
+    /// the light's view).
+    pub depth: f32,
+    /// d[i][j]: the depth the buffer holds there.
+    pub stored: f32,
+}
+
+impl ShadowProbe {
+    /// The lecture's test: in shadow where d[i][j] < D (baft's buffers
+    /// hold depths pushed back by the polygon offset, so a lit surface
+    /// passes).
+    pub fn in_shadow(&self) -> bool {
+        self.stored < self.depth
+    }
+}
+
 /// How to render a scene: the size (or the scene's own), when, and what an
 /// interactive viewer changes.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -1207,6 +1232,72 @@ impl Scene {
         options: &RenderOptions,
         renderer: &Renderer,
     ) -> Result<TexImage> {
+        Ok(self.light_buffer(light, options, renderer)?.map.picture())
+    }
+
+    /// What the shadow test of the lecture (digest §12) decides for the
+    /// world point `point` under shadowed light `light` (the `light`-th
+    /// light with a planar shadow buffer): the buffer's picture (as
+    /// [`Scene::shadow_map_view`]) and the [`ShadowProbe`].
+    pub fn shadow_probe(
+        &self,
+        light: usize,
+        point: Vec3,
+        options: &RenderOptions,
+        renderer: &Renderer,
+    ) -> Result<(TexImage, ShadowProbe)> {
+        let buffer = self.light_buffer(light, options, renderer)?;
+        let ShadowMap::Planar {
+            width,
+            height,
+            depth,
+        } = &*buffer.map
+        else {
+            return Err(Error::Parameter(format!(
+                "shadow map {light} is a cube map; a probe needs one planar view"
+            )));
+        };
+        let c = buffer.world_to_map * point.extend(1.0);
+        let p = c.truncate() / c.w;
+        // The texel holding (s, t) = (p.x, p.y), as `ShadowMap::visibility`
+        // reads it with one sample; rows counted from the top.
+        let (w, h) = (*width as i64, *height as i64);
+        let (i, j) = (
+            (p.x * w as f32).floor() as i64,
+            (p.y * h as f32).floor() as i64,
+        );
+        if !(c.w > 0.0 && (0..w).contains(&i) && (0..h).contains(&j)) {
+            return Err(Error::Parameter(format!(
+                "the point {point} is outside the view of shadow map {light}"
+            )));
+        }
+        let row = (h - 1 - j) as u32;
+        let stored = depth[(i64::from(row) * w + i) as usize];
+
+        let (width, height) = options.size.unwrap_or(self.size);
+        let camera = self.projection(width, height, options.zoom)?
+            * compose(&self.camera.view, options.frame)?;
+        let e = camera * point.extend(1.0);
+        let ndc = e.truncate() / e.w;
+        let probe = ShadowProbe {
+            pixel: (
+                (ndc.x + 1.0) * 0.5 * width as f32,
+                (1.0 - ndc.y) * 0.5 * height as f32,
+            ),
+            texel: (i as u32, row),
+            depth: p.z,
+            stored,
+        };
+        Ok((buffer.map.picture(), probe))
+    }
+
+    /// The buffer of the `light`-th light with a shadow buffer.
+    fn light_buffer(
+        &self,
+        light: usize,
+        options: &RenderOptions,
+        renderer: &Renderer,
+    ) -> Result<ShadowBuffer> {
         let index = self
             .lights
             .iter()
@@ -1221,14 +1312,13 @@ impl Scene {
                 ))
             })?;
         let l = &self.lights[index];
-        let buffer = self.shadow_buffer(
+        self.shadow_buffer(
             index,
             l,
             l.shadow.as_ref().expect("a shadowed light"),
             options.frame,
             renderer,
-        )?;
-        Ok(buffer.map.picture())
+        )
     }
     /// A texture unit as the view `v` needs it; `None` for a rendered cube
     /// map not rendered yet (a map seen while making an earlier one).
