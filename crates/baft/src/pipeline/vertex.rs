@@ -354,6 +354,10 @@ impl<'s> VertexStage<'s> {
 /// fragment: `given` are its own coordinates, `object` and `eye` its
 /// positions, `n` the eye-space normal. With `fragment` false, modes left
 /// for the fragment stage keep `given`; with it true, only those are made.
+///
+/// The test for no texgen at all is inlined into every caller (the common
+/// case costs no call, whatever the compiler makes of the rest).
+#[inline(always)]
 pub(crate) fn generate(
     texgen: &TexGen,
     given: Vec4,
@@ -365,6 +369,18 @@ pub(crate) fn generate(
     if !texgen.is_enabled() {
         return given;
     }
+    generate_modes(texgen, given, object, eye, n, fragment)
+}
+
+/// [`generate`] with at least one coordinate generated.
+fn generate_modes(
+    texgen: &TexGen,
+    given: Vec4,
+    object: Vec4,
+    eye: Vec4,
+    n: Vec3,
+    fragment: bool,
+) -> Vec4 {
     let deferred = |m: TexGenMode| texgen.per_fragment && !m.is_linear();
     let mut out = given.to_array();
     // u: the unit vector from the eye to the vertex; r = u − 2(n·u)n.
