@@ -39,10 +39,15 @@ fn quad_target(view: Option<FragmentView>, s1: f32, t1: f32) -> Target {
         Vertex::new(w, h, 0.0).tex(s1, t1),
         Vertex::new(0.0, h, 0.0).tex(0.0, t1),
     ];
+    draw_on_blue(&state, Primitive::Quads, &quad)
+}
+
+/// `vertices` drawn with `state` over the W x H target cleared to blue.
+fn draw_on_blue(state: &DrawState, primitive: Primitive, vertices: &[Vertex]) -> Target {
     let mut target = Target::new(W, H).unwrap();
     target.clear_color(Vec4::new(0.0, 0.0, 1.0, 1.0));
     let mut frame = Frame::for_target(&target);
-    frame.draw(&state, Primitive::Quads, &quad);
+    frame.draw(state, primitive, vertices);
     Renderer::new(1)
         .unwrap()
         .render(&frame, &mut target)
@@ -381,15 +386,7 @@ fn triangle_target(corners: [(f32, f32); 3], view: Option<FragmentView>) -> Targ
     state.cull = Some(baft::pipeline::CullFace::Back);
     state.view = view;
     let vertices = corners.map(|(x, y)| Vertex::new(x, y, 0.0).color(Vec4::splat(0.5)));
-    let mut target = Target::new(W, H).unwrap();
-    target.clear_color(Vec4::new(0.0, 0.0, 1.0, 1.0));
-    let mut frame = Frame::for_target(&target);
-    frame.draw(&state, Primitive::Triangles, &vertices);
-    Renderer::new(1)
-        .unwrap()
-        .render(&frame, &mut target)
-        .unwrap();
-    target
+    draw_on_blue(&state, Primitive::Triangles, &vertices)
 }
 
 /// The wireframe view draws a triangle's edges over the picture and the
