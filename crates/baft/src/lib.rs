@@ -69,6 +69,7 @@ macro_rules! named_enum {
 
 pub mod error;
 pub mod explain;
+pub mod gl;
 mod lanes;
 pub mod light;
 pub mod mesh;

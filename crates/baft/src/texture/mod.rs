@@ -16,7 +16,7 @@ pub mod procedural;
 pub mod sampler;
 
 pub use self::cubemap::{CubeFace, CubeSampler};
-pub use self::image::{Format, RowOrder, TexImage, load_image};
+pub use self::image::{Format, MAX_TEXTURE_SIZE, RowOrder, TexImage, load_image};
 pub use self::sampler::{MagFilter, MinFilter, Sampler, SamplerParams, Wrap};
 
 use crate::error::{Error, Result};
@@ -93,6 +93,22 @@ impl Texture {
                 .map(|f| vec![f.converted(format)])
                 .collect(),
         })
+    }
+
+    /// A cube map whose faces (in [`CubeFace::ALL`] order) each have their
+    /// mip levels, as [`Texture::from_levels`] checks them; level 0 as
+    /// [`Texture::cube`] checks it.
+    pub fn cube_from_levels(format: Format, faces: [Vec<TexImage>; 6]) -> Result<Self> {
+        for chain in &faces {
+            check_chain(chain)?;
+        }
+        let level0 = faces.each_ref().map(|chain| chain[0].clone());
+        let mut cube = Texture::cube(format, level0)?;
+        cube.faces = faces
+            .into_iter()
+            .map(|chain| chain.into_iter().map(|l| l.converted(format)).collect())
+            .collect();
+        Ok(cube)
     }
 
     /// This texture with level 0 kept and every level below it replaced by

@@ -1,0 +1,287 @@
+//! GL's state rules: defaults as GL 1.5's state tables give them, and the
+//! errors of chapter 2.5 with the offending call doing nothing.
+
+use super::*;
+
+fn context() -> Context {
+    Context::new(32, 24, Renderer::new(1).unwrap()).unwrap()
+}
+
+#[test]
+fn the_initial_state_is_gls() {
+    let mut gl = context();
+    assert_eq!(gl.get_error(), NO_ERROR);
+    assert_eq!(gl.get_integer(MATRIX_MODE), Some(MODELVIEW as i32));
+    for which in [MODELVIEW_MATRIX, PROJECTION_MATRIX, TEXTURE_MATRIX] {
+        assert_eq!(gl.get_matrix(which), Mat4::IDENTITY.to_cols_array());
+    }
+    for depth in [
+        MODELVIEW_STACK_DEPTH,
+        PROJECTION_STACK_DEPTH,
+        TEXTURE_STACK_DEPTH,
+    ] {
+        assert_eq!(gl.get_integer(depth), Some(1));
+    }
+    // Table 6.6 onwards: every capability off, the viewport the window.
+    for cap in [
+        DEPTH_TEST,
+        CULL_FACE,
+        LIGHTING,
+        NORMALIZE,
+        BLEND,
+        ALPHA_TEST,
+        TEXTURE_2D,
+        TEXTURE_CUBE_MAP,
+        TEXTURE_GEN_S,
+        TEXTURE_GEN_Q,
+        POLYGON_OFFSET_FILL,
+        LIGHT0,
+        LIGHT7,
+    ] {
+        assert!(!gl.is_enabled(cap), "{cap:#x} is on");
+    }
+    assert_eq!(gl.viewport, Viewport::full(32, 24));
+    assert_eq!(gl.current.color, Vec4::ONE);
+    assert_eq!(gl.current.normal, Vec3::Z);
+    assert_eq!(gl.current.texcoords[0], Vec4::W);
+    assert_eq!(gl.depth_func, CompareFunc::Less);
+    assert_eq!(gl.cull_mode, CullFace::Back);
+    assert_eq!(gl.front_face, FrontFace::Ccw);
+    assert_eq!(gl.shade_model, ShadeModel::Smooth);
+    assert_eq!(gl.units[0].env.mode, crate::pipeline::TexEnvMode::Modulate);
+    assert_eq!(gl.unpack_alignment, 4);
+    // Light 0 is white, the others black (table 6.10's diffuse and
+    // specular); the material is GL's (0.2 ambient, 0.8 diffuse).
+    assert_eq!(gl.lights[0].diffuse, Vec4::ONE);
+    assert_eq!(gl.lights[1].diffuse, Vec4::new(0.0, 0.0, 0.0, 1.0));
+    assert_eq!(gl.front.diffuse, Vec4::new(0.8, 0.8, 0.8, 1.0));
+    assert_eq!(gl.front.ambient, Vec4::new(0.2, 0.2, 0.2, 1.0));
+    // The framebuffer starts black; a clear is black too.
+    gl.clear(COLOR_BUFFER_BIT);
+    assert!(
+        gl.read_pixels(0, 0, 32, 24, RGB, UNSIGNED_BYTE)
+            .iter()
+            .all(|&b| b == 0)
+    );
+}
+
+#[test]
+fn matrix_stacks_overflow_and_underflow_without_changing() {
+    let mut gl = context();
+    gl.pop_matrix();
+    assert_eq!(gl.get_error(), STACK_UNDERFLOW);
+    gl.translatef(1.0, 2.0, 3.0);
+    for _ in 1..MODELVIEW_DEPTH {
+        gl.push_matrix();
+    }
+    assert_eq!(gl.get_error(), NO_ERROR);
+    assert_eq!(
+        gl.get_integer(MODELVIEW_STACK_DEPTH),
+        Some(MODELVIEW_DEPTH as i32)
+    );
+    gl.push_matrix();
+    assert_eq!(gl.get_error(), STACK_OVERFLOW);
+    assert_eq!(
+        gl.get_integer(MODELVIEW_STACK_DEPTH),
+        Some(MODELVIEW_DEPTH as i32)
+    );
+    // The projection and texture stacks have their own depths.
+    gl.matrix_mode(TEXTURE);
+    for _ in 1..TEXTURE_DEPTH {
+        gl.push_matrix();
+    }
+    gl.push_matrix();
+    assert_eq!(gl.get_error(), STACK_OVERFLOW);
+    gl.matrix_mode(PROJECTION);
+    gl.push_matrix();
+    assert_eq!(gl.get_error(), NO_ERROR);
+    gl.pop_matrix();
+    gl.pop_matrix();
+    assert_eq!(gl.get_error(), STACK_UNDERFLOW);
+    // Push copies the top; pop restores what was below.
+    gl.matrix_mode(MODELVIEW);
+    let before = gl.get_matrix(MODELVIEW_MATRIX);
+    gl.push_matrix();
+    gl.scalef(2.0, 2.0, 2.0);
+    gl.pop_matrix();
+    assert_eq!(gl.get_matrix(MODELVIEW_MATRIX), before);
+    assert_eq!(before[12..15], [1.0, 2.0, 3.0]);
+}
+
+#[test]
+fn a_bad_enumerant_is_invalid_enum_and_changes_nothing() {
+    let mut gl = context();
+    gl.matrix_mode(0x1234);
+    assert_eq!(gl.get_error(), INVALID_ENUM);
+    assert_eq!(gl.get_integer(MATRIX_MODE), Some(MODELVIEW as i32));
+    gl.enable(0x1234);
+    assert_eq!(gl.get_error(), INVALID_ENUM);
+    gl.depth_func(GL_FALSE_ISH);
+    assert_eq!(gl.get_error(), INVALID_ENUM);
+    assert_eq!(gl.depth_func, CompareFunc::Less);
+    gl.begin(POLYGON + 1);
+    assert_eq!(gl.get_error(), INVALID_ENUM);
+    assert!(gl.begun.is_none());
+    // A destination-only factor as a source (§4.1.8) is an enum error.
+    gl.blend_func(SRC_COLOR, ZERO);
+    assert_eq!(gl.get_error(), INVALID_ENUM);
+    assert_eq!(gl.blend_func, (BlendFactor::One, BlendFactor::Zero));
+    // A texture name bound as 2-D cannot become a cube map.
+    let [name] = gl.gen_textures(1)[..] else {
+        unreachable!()
+    };
+    gl.bind_texture(TEXTURE_2D, name);
+    gl.bind_texture(TEXTURE_CUBE_MAP, name);
+    assert_eq!(gl.get_error(), INVALID_OPERATION);
+    // Sphere maps are for s and t only.
+    gl.tex_geni(R, TEXTURE_GEN_MODE, SPHERE_MAP as i32);
+    assert_eq!(gl.get_error(), INVALID_ENUM);
+    // Values out of range.
+    gl.viewport(0, 0, -1, 4);
+    assert_eq!(gl.get_error(), INVALID_VALUE);
+    gl.lightf(LIGHT0, SPOT_CUTOFF, 95.0);
+    assert_eq!(gl.get_error(), INVALID_VALUE);
+    gl.clear(0x8000_0000);
+    assert_eq!(gl.get_error(), INVALID_VALUE);
+    gl.ortho(0.0, 0.0, 0.0, 1.0, 0.0, 1.0);
+    assert_eq!(gl.get_error(), INVALID_VALUE);
+    assert_eq!(
+        gl.get_matrix(MODELVIEW_MATRIX),
+        Mat4::IDENTITY.to_cols_array()
+    );
+}
+
+/// A value GL never accepts as a comparison function.
+const GL_FALSE_ISH: GLenum = 0;
+
+#[test]
+fn calls_between_begin_and_end_are_invalid_operations() {
+    let mut gl = context();
+    gl.begin(TRIANGLES);
+    // Vertex attributes are allowed …
+    gl.color3f(1.0, 0.0, 0.0);
+    gl.tex_coord2f(0.5, 0.5);
+    gl.normal3f(0.0, 1.0, 0.0);
+    gl.vertex3f(0.0, 0.0, 0.0);
+    gl.materialf(FRONT, SHININESS, 10.0);
+    // … state changes are not, and do nothing.
+    gl.enable(DEPTH_TEST);
+    gl.matrix_mode(PROJECTION);
+    gl.load_identity();
+    gl.begin(QUADS);
+    // GetError itself is one, returning 0; the first error is kept.
+    assert_eq!(gl.get_error(), NO_ERROR);
+    gl.end();
+    assert_eq!(gl.get_error(), INVALID_OPERATION);
+    assert_eq!(gl.get_error(), NO_ERROR);
+    assert!(!gl.is_enabled(DEPTH_TEST));
+    assert_eq!(gl.get_integer(MATRIX_MODE), Some(MODELVIEW as i32));
+    // End without Begin.
+    gl.end();
+    assert_eq!(gl.get_error(), INVALID_OPERATION);
+}
+
+#[test]
+fn only_the_first_error_is_kept_until_read() {
+    let mut gl = context();
+    gl.pop_matrix();
+    gl.matrix_mode(0x1234);
+    assert_eq!(gl.get_error(), STACK_UNDERFLOW);
+    assert_eq!(gl.get_error(), NO_ERROR);
+}
+
+/// A quad drawn through the context reaches the framebuffer with its
+/// texture, REPLACE, NEAREST: the pixel centres read the texels below them.
+#[test]
+fn a_textured_quad_is_drawn_through_the_pipeline() {
+    let mut gl = context();
+    gl.pixel_storei(UNPACK_ALIGNMENT, 1);
+    let [name] = gl.gen_textures(1)[..] else {
+        unreachable!()
+    };
+    gl.bind_texture(TEXTURE_2D, name);
+    // 2x2: red, green (row t = 0), blue, white (row t = 1).
+    let texels = [255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255];
+    gl.tex_image_2d(
+        TEXTURE_2D,
+        0,
+        RGB as i32,
+        2,
+        2,
+        0,
+        RGB,
+        UNSIGNED_BYTE,
+        &texels,
+    );
+    gl.tex_parameteri(TEXTURE_2D, TEXTURE_MIN_FILTER, NEAREST as i32);
+    gl.tex_parameteri(TEXTURE_2D, TEXTURE_MAG_FILTER, NEAREST as i32);
+    gl.tex_envi(TEXTURE_ENV, TEXTURE_ENV_MODE, REPLACE as i32);
+    gl.enable(TEXTURE_2D);
+    gl.matrix_mode(PROJECTION);
+    gl.ortho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
+    gl.matrix_mode(MODELVIEW);
+    gl.begin(QUADS);
+    for (s, t) in [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+        gl.tex_coord2f(s, t);
+        gl.vertex2f(s, t);
+    }
+    gl.end();
+    assert_eq!(gl.get_error(), NO_ERROR);
+    let pixels = gl.read_pixels(0, 0, 32, 24, RGB, UNSIGNED_BYTE);
+    // Rows bottom first: (4, 4) is in the red texel, (28, 20) in white.
+    let at = |x: usize, y: usize| &pixels[3 * (y * 32 + x)..][..3];
+    assert_eq!(at(4, 4), [255, 0, 0]);
+    assert_eq!(at(28, 4), [0, 255, 0]);
+    assert_eq!(at(4, 20), [0, 0, 255]);
+    assert_eq!(at(28, 20), [255, 255, 255]);
+    // Without texturing the vertex colour (white by default) is drawn.
+    gl.disable(TEXTURE_2D);
+    gl.color3f(0.0, 0.5, 0.0);
+    gl.begin(TRIANGLES);
+    gl.vertex2f(0.0, 0.0);
+    gl.vertex2f(1.0, 0.0);
+    gl.vertex2f(0.0, 1.0);
+    gl.end();
+    let pixels = gl.read_pixels(0, 0, 32, 24, RGB, UNSIGNED_BYTE);
+    assert_eq!(&pixels[3 * (2 * 32 + 2)..][..3], [0, 128, 0]);
+}
+
+/// An incomplete mipmap chain turns the unit off (GL 1.5 §3.8.10), and
+/// completing it turns it on.
+#[test]
+fn an_incomplete_mipmap_chain_disables_texturing() {
+    let mut gl = context();
+    let [name] = gl.gen_textures(1)[..] else {
+        unreachable!()
+    };
+    gl.bind_texture(TEXTURE_2D, name);
+    gl.tex_image_2d(
+        TEXTURE_2D,
+        0,
+        RGB as i32,
+        2,
+        2,
+        0,
+        RGB,
+        UNSIGNED_BYTE,
+        &[9; 16],
+    );
+    gl.enable(TEXTURE_2D);
+    // The default minification filter is NEAREST_MIPMAP_LINEAR.
+    assert!(gl.texture_units().is_empty());
+    gl.tex_image_2d(
+        TEXTURE_2D,
+        1,
+        RGB as i32,
+        1,
+        1,
+        0,
+        RGB,
+        UNSIGNED_BYTE,
+        &[9; 4],
+    );
+    assert_eq!(gl.texture_units().len(), 1);
+    assert_eq!(gl.texture_units()[0].texture.levels().len(), 2);
+    gl.tex_parameteri(TEXTURE_2D, TEXTURE_MIN_FILTER, LINEAR as i32);
+    assert_eq!(gl.texture_units()[0].texture.levels().len(), 1);
+}

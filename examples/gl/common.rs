@@ -1,0 +1,204 @@
+//! The reference harness's helpers (`../shared/reference/gl/common.c`),
+//! ported: the context's set-up, the lecture's procedural textures, the
+//! uploads, and writing the framebuffer as a PNG. Every port of a
+//! reference program uses them as the C programs use `common.h`.
+
+#![allow(dead_code)] // each program uses some of them
+
+use std::path::{Path, PathBuf};
+
+use baft::gl::{self, Context};
+
+/// `Image`: tightly packed RGB8, row 0 the row uploaded first (t = 0).
+pub struct Image {
+    pub w: usize,
+    pub h: usize,
+    pub px: Vec<u8>,
+}
+
+/// `ref_init(w, h)`: a context with the viewport over the framebuffer,
+/// dithering and multisampling off, pixel rows packed, the nicest
+/// perspective correction.
+pub fn ref_init(w: u32, h: u32) -> Context {
+    let renderer = baft::Renderer::new(0).expect("a renderer");
+    let mut gl = Context::new(w, h, renderer).expect("a valid size");
+    gl.viewport(0, 0, w as i32, h as i32);
+    gl.disable(gl::DITHER);
+    gl.disable(gl::MULTISAMPLE);
+    gl.pixel_storei(gl::UNPACK_ALIGNMENT, 1);
+    gl.pixel_storei(gl::PACK_ALIGNMENT, 1);
+    gl.hint(gl::PERSPECTIVE_CORRECTION_HINT, gl::NICEST);
+    gl
+}
+
+/// `ref_check_gl(where)`: stops at the first GL error.
+pub fn ref_check_gl(gl: &mut Context, at: &str) {
+    let e = gl.get_error();
+    if e != gl::NO_ERROR {
+        eprintln!("ref: GL error 0x{e:04x} at {at}");
+        std::process::exit(1);
+    }
+}
+
+/// `ref_save_png(path)`: `glFinish`, `glReadPixels(RGB)`, rows flipped to
+/// top first, written as an 8-bit RGB PNG (atomically).
+pub fn ref_save_png(gl: &mut Context, path: &Path) {
+    gl.finish();
+    ref_check_gl(gl, "before glReadPixels");
+    let (w, h) = (gl.width(), gl.height());
+    let bottom_up = gl.read_pixels(0, 0, w as i32, h as i32, gl::RGB, gl::UNSIGNED_BYTE);
+    ref_check_gl(gl, "glReadPixels");
+    let row = 3 * w as usize;
+    let top_down: Vec<u8> = bottom_up
+        .chunks_exact(row)
+        .rev()
+        .flatten()
+        .copied()
+        .collect();
+    let texels = top_down
+        .chunks_exact(3)
+        .map(|p| [p[0], p[1], p[2], 255])
+        .collect();
+    let image = baft::texture::TexImage::new(w, h, texels).expect("the framebuffer's size");
+    if let Err(e) = baft::output::save_png_image(&image, path) {
+        eprintln!("{e}");
+        std::process::exit(1);
+    }
+}
+
+/// The output path: `-o OUT.png` (or the first argument, as the C takes
+/// it), else `default`.
+pub fn output(default: &str) -> PathBuf {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match args.iter().position(|a| a == "-o") {
+        Some(i) => args.get(i + 1).map(PathBuf::from).unwrap_or_else(|| {
+            eprintln!("-o needs a file name");
+            std::process::exit(2);
+        }),
+        None => args
+            .first()
+            .map_or_else(|| PathBuf::from(default), PathBuf::from),
+    }
+}
+
+/// The arguments after the output (the C's `argv[2]`, `argv[3]`, …).
+pub fn options() -> Vec<String> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match args.iter().position(|a| a == "-o") {
+        Some(i) => args[..i].iter().chain(&args[i + 2..]).cloned().collect(),
+        None => args.into_iter().skip(1).collect(),
+    }
+}
+
+/// The repository's root (the reference programs' `REF_ROOT` holds its
+/// converted assets; baft's own copies are under `assets/`).
+pub fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// `img_load(path, IMG_BOTTOM_UP)`: row 0 the picture's bottom row.
+pub fn img_load_bottom_up(path: &Path) -> Image {
+    let (image, _) = baft::texture::load_image(path, baft::texture::RowOrder::BottomUp)
+        .unwrap_or_else(|e| {
+            eprintln!("{e}");
+            std::process::exit(1);
+        });
+    Image {
+        w: image.width() as usize,
+        h: image.height() as usize,
+        px: image
+            .texels()
+            .iter()
+            .flat_map(|t| [t[0], t[1], t[2]])
+            .collect(),
+    }
+}
+
+/// `tex_checkerboard()`: the lecture's `makeCheckerboard`, 64x64, 8x8
+/// squares of (c, c, 0).
+pub fn tex_checkerboard() -> Image {
+    let mut px = Vec::with_capacity(64 * 64 * 3);
+    for i in 0..64 {
+        for j in 0..64 {
+            let c = (((i / 8) + (j / 8)) % 2) as u8 * 255;
+            px.extend([c, c, 0]);
+        }
+    }
+    Image { w: 64, h: 64, px }
+}
+
+/// `tex_fakesphere()`: the lecture's `fakeSphere(s, t)` sampled at texel
+/// centres, 64x64 grey.
+pub fn tex_fakesphere() -> Image {
+    let mut px = Vec::with_capacity(64 * 64 * 3);
+    for i in 0..64 {
+        for j in 0..64 {
+            let (s, t) = ((j as f64 + 0.5) / 64.0, (i as f64 + 0.5) / 64.0);
+            let r = ((s - 0.5) * (s - 0.5) + (t - 0.5) * (t - 0.5)).sqrt();
+            let v = if r < 0.3 { 1.0 - r / 0.3 } else { 0.2 };
+            let g = (255.0 * v + 0.5).floor() as u8;
+            px.extend([g, g, g]);
+        }
+    }
+    Image { w: 64, h: 64, px }
+}
+
+/// `img_box_half(s)`: each texel the rounded mean of a 2x2 block.
+pub fn img_box_half(s: &Image) -> Image {
+    let (w, h) = ((s.w / 2).max(1), (s.h / 2).max(1));
+    let t = |r: usize, q: usize, c: usize| u32::from(s.px[3 * (r * s.w + q) + c]);
+    let mut px = vec![0u8; w * h * 3];
+    for i in 0..h {
+        for j in 0..w {
+            for c in 0..3 {
+                let v = if s.w > 1 && s.h > 1 {
+                    (t(2 * i, 2 * j, c)
+                        + t(2 * i, 2 * j + 1, c)
+                        + t(2 * i + 1, 2 * j, c)
+                        + t(2 * i + 1, 2 * j + 1, c)
+                        + 2)
+                        >> 2
+                } else if s.w > 1 {
+                    (t(0, 2 * j, c) + t(0, 2 * j + 1, c) + 1) >> 1
+                } else {
+                    (t(2 * i, 0, c) + t(2 * i + 1, 0, c) + 1) >> 1
+                };
+                px[3 * (i * w + j) + c] = v as u8;
+            }
+        }
+    }
+    Image { w, h, px }
+}
+
+/// `tex_upload(target, level, im)`: `glTexImage2D(…, GL_RGB, …)`.
+pub fn tex_upload(gl: &mut Context, target: gl::GLenum, level: i32, im: &Image) {
+    gl.tex_image_2d(
+        target,
+        level,
+        gl::RGB as i32,
+        im.w as i32,
+        im.h as i32,
+        0,
+        gl::RGB,
+        gl::UNSIGNED_BYTE,
+        &im.px,
+    );
+    ref_check_gl(gl, "glTexImage2D");
+}
+
+/// `tex_upload_mipmaps_box(target, im)`: level 0 and box-filtered levels
+/// down to 1x1; returns the number of levels.
+pub fn tex_upload_mipmaps_box(gl: &mut Context, target: gl::GLenum, im: &Image) -> i32 {
+    tex_upload(gl, target, 0, im);
+    let mut level = 0;
+    let mut cur = img_box_half(im);
+    loop {
+        level += 1;
+        tex_upload(gl, target, level, &cur);
+        if cur.w == 1 && cur.h == 1 {
+            break;
+        }
+        cur = img_box_half(&cur);
+    }
+    level + 1
+}
