@@ -98,11 +98,20 @@ pub fn repo() -> PathBuf {
 
 /// `img_load(path, IMG_BOTTOM_UP)`: row 0 the picture's bottom row.
 pub fn img_load_bottom_up(path: &Path) -> Image {
-    let (image, _) = baft::texture::load_image(path, baft::texture::RowOrder::BottomUp)
-        .unwrap_or_else(|e| {
-            eprintln!("{e}");
-            std::process::exit(1);
-        });
+    img_load(path, baft::texture::RowOrder::BottomUp)
+}
+
+/// `img_load(path, IMG_FILE_ORDER)`: row 0 the file's first (top) row, as
+/// cube-map faces are uploaded.
+pub fn img_load_file_order(path: &Path) -> Image {
+    img_load(path, baft::texture::RowOrder::TopDown)
+}
+
+fn img_load(path: &Path, order: baft::texture::RowOrder) -> Image {
+    let (image, _) = baft::texture::load_image(path, order).unwrap_or_else(|e| {
+        eprintln!("{e}");
+        std::process::exit(1);
+    });
     Image {
         w: image.width() as usize,
         h: image.height() as usize,
@@ -201,4 +210,171 @@ pub fn tex_upload_mipmaps_box(gl: &mut Context, target: gl::GLenum, im: &Image) 
         cur = img_box_half(&cur);
     }
     level + 1
+}
+
+/// `Mesh`: positions, normals and texture coordinates per vertex (as the
+/// float32 values sent to GL), and triangles as vertex indices.
+#[derive(Default)]
+pub struct Mesh {
+    pub p: Vec<f32>,
+    pub n: Vec<f32>,
+    pub t: Vec<f32>,
+    pub idx: Vec<usize>,
+}
+
+impl Mesh {
+    #[allow(clippy::too_many_arguments)] // mesh_vert's own signature
+    fn vert(&mut self, px: f64, py: f64, pz: f64, nx: f64, ny: f64, nz: f64, s: f64, t: f64) {
+        self.p.extend([px as f32, py as f32, pz as f32]);
+        self.n.extend([nx as f32, ny as f32, nz as f32]);
+        self.t.extend([s as f32, t as f32]);
+    }
+
+    fn tri(&mut self, a: usize, b: usize, c: usize) {
+        self.idx.extend([a, b, c]);
+    }
+}
+
+/// `mesh_uv_sphere(slices, stacks, r)` (SCENES.md "Generator: uv_sphere").
+pub fn mesh_uv_sphere(slices: usize, stacks: usize, r: f64) -> Mesh {
+    use std::f64::consts::PI;
+    let mut m = Mesh::default();
+    for i in 0..=stacks {
+        let phi = -PI / 2.0 + PI * i as f64 / stacks as f64;
+        for j in 0..=slices {
+            let th = 2.0 * PI * j as f64 / slices as f64;
+            let (nx, ny, nz) = (-th.sin() * phi.cos(), phi.sin(), -th.cos() * phi.cos());
+            m.vert(
+                r * nx,
+                r * ny,
+                r * nz,
+                nx,
+                ny,
+                nz,
+                j as f64 / slices as f64,
+                i as f64 / stacks as f64,
+            );
+        }
+    }
+    for i in 0..stacks {
+        for j in 0..slices {
+            let a = i * (slices + 1) + j;
+            let (b, d) = (a + 1, a + slices + 1);
+            let c = d + 1;
+            if i != 0 {
+                m.tri(a, b, c);
+            }
+            if i != stacks - 1 {
+                m.tri(a, c, d);
+            }
+        }
+    }
+    m
+}
+
+/// `mesh_cylinder(slices, r, zA, zB)`: open, around the z axis.
+pub fn mesh_cylinder(slices: usize, r: f64, za: f64, zb: f64) -> Mesh {
+    use std::f64::consts::PI;
+    let mut m = Mesh::default();
+    for i in 0..=1 {
+        let z = if i == 1 { zb } else { za };
+        for j in 0..=slices {
+            let th = 2.0 * PI * j as f64 / slices as f64;
+            m.vert(
+                r * th.cos(),
+                r * th.sin(),
+                z,
+                th.cos(),
+                th.sin(),
+                0.0,
+                j as f64 / slices as f64,
+                (z - za) / (zb - za),
+            );
+        }
+    }
+    for j in 0..slices {
+        let (a, b, d) = (j, j + 1, slices + 1 + j);
+        m.tri(a, b, d + 1);
+        m.tri(a, d + 1, d);
+    }
+    m
+}
+
+/// `mesh_floor_grid(n, half, y, trep)`: the plane y, x and z in
+/// [−half, half], n x n cells.
+pub fn mesh_floor_grid(n: usize, half: f64, y: f64, trep: f64) -> Mesh {
+    let mut m = Mesh::default();
+    for i in 0..=n {
+        for j in 0..=n {
+            let (fj, fi) = (j as f64 / n as f64, i as f64 / n as f64);
+            m.vert(
+                -half + 2.0 * half * fj,
+                y,
+                half - 2.0 * half * fi,
+                0.0,
+                1.0,
+                0.0,
+                trep * fj,
+                trep * fi,
+            );
+        }
+    }
+    for i in 0..n {
+        for j in 0..n {
+            let a = i * (n + 1) + j;
+            let (b, d) = (a + 1, a + n + 1);
+            m.tri(a, b, d + 1);
+            m.tri(a, d + 1, d);
+        }
+    }
+    m
+}
+
+/// `mesh_box(cx, cy, cz, h)`: 6 faces of 2 triangles.
+pub fn mesh_box(cx: f64, cy: f64, cz: f64, h: f64) -> Mesh {
+    const F: [[f64; 9]; 6] = [
+        // normal n, u (s direction), v (t direction)
+        [1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0],
+        [-1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0],
+        [0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, -1.0],
+        [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+        [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, -1.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0],
+    ];
+    const UV: [[f64; 2]; 4] = [[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]];
+    let mut m = Mesh::default();
+    for (f, face) in F.iter().enumerate() {
+        let (n, u, v) = (&face[0..3], &face[3..6], &face[6..9]);
+        for [a, b] in UV {
+            let at = |k: usize| h * (n[k] + a * u[k] + b * v[k]);
+            m.vert(
+                cx + at(0),
+                cy + at(1),
+                cz + at(2),
+                n[0],
+                n[1],
+                n[2],
+                (a + 1.0) / 2.0,
+                (b + 1.0) / 2.0,
+            );
+        }
+        m.tri(4 * f, 4 * f + 1, 4 * f + 2);
+        m.tri(4 * f, 4 * f + 2, 4 * f + 3);
+    }
+    m
+}
+
+/// `mesh_draw(m, normals, texcoords)`: one `GL_TRIANGLES` block.
+pub fn mesh_draw(gl: &mut Context, m: &Mesh, normals: bool, texcoords: bool) {
+    gl.begin(gl::TRIANGLES);
+    for &v in &m.idx {
+        if normals {
+            gl.normal3f(m.n[3 * v], m.n[3 * v + 1], m.n[3 * v + 2]);
+        }
+        if texcoords {
+            gl.tex_coord2f(m.t[2 * v], m.t[2 * v + 1]);
+        }
+        gl.vertex3f(m.p[3 * v], m.p[3 * v + 1], m.p[3 * v + 2]);
+    }
+    gl.end();
 }

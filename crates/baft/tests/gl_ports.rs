@@ -16,6 +16,34 @@ mod quad_fakesphere;
 #[allow(dead_code)]
 mod floor;
 
+#[path = "../../../examples/gl/cube.rs"]
+#[allow(dead_code)]
+mod cube;
+
+#[path = "../../../examples/gl/wrap_modes.rs"]
+#[allow(dead_code)]
+mod wrap_modes;
+
+#[path = "../../../examples/gl/cylinder_wrap.rs"]
+#[allow(dead_code)]
+mod cylinder_wrap;
+
+#[path = "../../../examples/gl/sphere_modulate.rs"]
+#[allow(dead_code)]
+mod sphere_modulate;
+
+#[path = "../../../examples/gl/spheremap_env.rs"]
+#[allow(dead_code)]
+mod spheremap_env;
+
+#[path = "../../../examples/gl/cubemap_reflect.rs"]
+#[allow(dead_code)]
+mod cubemap_reflect;
+
+#[path = "../../../examples/gl/shadow_planar.rs"]
+#[allow(dead_code)]
+mod shadow_planar;
+
 use baft::gl::Context;
 
 fn matches(name: &str, gl: &mut Context) {
@@ -45,4 +73,40 @@ fn the_floors_match_the_references() {
     ] {
         matches(scene, &mut floor::draw(mode, texture));
     }
+}
+
+#[test]
+fn the_textbook_cube_matches_the_reference() {
+    // cube_t0: the reference's angles (SCENES.md), xAngle 30°, yAngle −30°.
+    matches("cube_t0", &mut cube::draw(30.0, -30.0));
+}
+
+#[test]
+fn wrap_modes_match_the_reference() {
+    matches("wrap_modes", &mut wrap_modes::draw());
+}
+
+#[test]
+fn the_wrapped_cylinder_matches_the_reference() {
+    matches("cylinder_wrap", &mut cylinder_wrap::draw());
+}
+
+#[test]
+fn the_lit_earth_matches_the_reference() {
+    matches("sphere_modulate", &mut sphere_modulate::draw());
+}
+
+#[test]
+fn the_sphere_map_matches_the_reference() {
+    matches("spheremap_env", &mut spheremap_env::draw());
+}
+
+#[test]
+fn the_mirror_sphere_matches_the_reference() {
+    matches("cubemap_reflect", &mut cubemap_reflect::draw(false, "cube"));
+}
+
+#[test]
+fn the_planar_shadow_matches_the_reference() {
+    matches("shadow_planar", &mut shadow_planar::draw());
 }

@@ -71,6 +71,8 @@ pub const POLYGON_OFFSET_FILL: GLenum = 0x8037;
 pub const RESCALE_NORMAL: GLenum = 0x803A;
 pub const MULTISAMPLE: GLenum = 0x809D;
 pub const TEXTURE_CUBE_MAP: GLenum = 0x8513;
+/// GL 3.2's seamless cube-map filtering (off by default, as there).
+pub const TEXTURE_CUBE_MAP_SEAMLESS: GLenum = 0x884F;
 pub const LIGHT0: GLenum = 0x4000;
 pub const LIGHT1: GLenum = 0x4001;
 pub const LIGHT2: GLenum = 0x4002;
@@ -213,3 +215,7 @@ pub const PERSPECTIVE_CORRECTION_HINT: GLenum = 0x0C50;
 pub const DONT_CARE: GLenum = 0x1100;
 pub const FASTEST: GLenum = 0x1101;
 pub const NICEST: GLenum = 0x1102;
+
+// Booleans, as GL passes them to the integer calls.
+pub const FALSE: i32 = 0;
+pub const TRUE: i32 = 1;

@@ -62,6 +62,7 @@ struct Caps {
     blend: bool,
     alpha_test: bool,
     scissor_test: bool,
+    cube_map_seamless: bool,
     lights: [bool; MAX_LIGHTS],
 }
 
@@ -568,6 +569,7 @@ impl Context {
             BLEND => c.blend,
             ALPHA_TEST => c.alpha_test,
             SCISSOR_TEST => c.scissor_test,
+            TEXTURE_CUBE_MAP_SEAMLESS => c.cube_map_seamless,
             TEXTURE_2D => unit.enabled_2d,
             TEXTURE_CUBE_MAP => unit.enabled_cube,
             TEXTURE_GEN_S..=TEXTURE_GEN_Q => unit.gen_enabled[(cap - TEXTURE_GEN_S) as usize],
@@ -595,6 +597,7 @@ impl Context {
             BLEND => c.blend = on,
             ALPHA_TEST => c.alpha_test = on,
             SCISSOR_TEST => c.scissor_test = on,
+            TEXTURE_CUBE_MAP_SEAMLESS => c.cube_map_seamless = on,
             TEXTURE_2D => unit.enabled_2d = on,
             TEXTURE_CUBE_MAP => unit.enabled_cube = on,
             TEXTURE_GEN_S..=TEXTURE_GEN_Q => unit.gen_enabled[(cap - TEXTURE_GEN_S) as usize] = on,

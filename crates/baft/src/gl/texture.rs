@@ -531,6 +531,7 @@ impl Context {
             let Some(texture) = texture else { continue };
             let mut t = TextureUnit::new(texture, params);
             t.env = unit.env;
+            t.seamless = self.caps.cube_map_seamless;
             for k in 0..4 {
                 t.texgen.modes[k] = unit.gen_enabled[k].then_some(unit.gen_modes[k]);
             }
