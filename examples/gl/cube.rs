@@ -3,6 +3,9 @@
 //!
 //!     cargo run --release -p baft --example cube -- -o cube.png 20 -30
 
+// The C's index loops are kept as they are, so the port reads line for line.
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 
 use baft::gl::{self, Context};

@@ -4,6 +4,9 @@
 //!
 //!     cargo run --release -p baft --example wrap_modes -- -o wrap.png
 
+// The C's index loops are kept as they are, so the port reads line for line.
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 
 use baft::gl::{self, Context};

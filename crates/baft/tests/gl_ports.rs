@@ -44,6 +44,10 @@ mod cubemap_reflect;
 #[allow(dead_code)]
 mod shadow_planar;
 
+#[path = "../../../examples/gl/textbook_cube.rs"]
+#[allow(dead_code)]
+mod textbook_cube;
+
 use baft::gl::Context;
 
 fn matches(name: &str, gl: &mut Context) {
@@ -109,4 +113,31 @@ fn the_mirror_sphere_matches_the_reference() {
 #[test]
 fn the_planar_shadow_matches_the_reference() {
     matches("shadow_planar", &mut shadow_planar::draw());
+}
+
+/// The lecture's program, run headless by the GLUT-style loop, shows the
+/// frames `examples/textbook-cube.toml` renders: the same GL calls, the
+/// same pipeline.
+#[test]
+fn the_lecture_program_shows_the_scene_files_frames() {
+    let scene =
+        baft::scene::Scene::load(&common::repo().join("examples/textbook-cube.toml")).unwrap();
+    let renderer = baft::Renderer::new(2).unwrap();
+    let mut glut = textbook_cube::program(2);
+    let mut compared = 0;
+    glut.main_loop_headless(40, |k, frame| {
+        if k % 13 == 0 {
+            let options = baft::scene::RenderOptions {
+                frame: k as f64,
+                ..Default::default()
+            };
+            let expected = scene.render(&options, &renderer).unwrap();
+            // Bit for bit: the angles are whole degrees, exact in both.
+            assert!(expected.pixels() == frame.pixels(), "frame {k} differs");
+            compared += 1;
+        }
+        Ok(())
+    })
+    .unwrap();
+    assert_eq!(compared, 4);
 }

@@ -18,6 +18,7 @@
 //! first error is kept until [`Context::get_error`] reads it.
 
 mod consts;
+pub mod glut;
 mod lighting;
 mod texture;
 

@@ -285,3 +285,65 @@ fn an_incomplete_mipmap_chain_disables_texturing() {
     gl.tex_parameteri(TEXTURE_2D, TEXTURE_MIN_FILTER, LINEAR as i32);
     assert_eq!(gl.texture_units()[0].texture.levels().len(), 1);
 }
+
+/// The GLUT-style loop: display when a redisplay is posted, idle
+/// otherwise; keys reach the keyboard callback; without a reshape the
+/// viewport follows the window; double buffering shows a frame at the swap.
+#[test]
+fn the_glut_loop_runs_display_and_idle_as_glut_does() {
+    use super::glut::{self, Glut, Window};
+    struct Count {
+        displays: u32,
+        idles: u32,
+        speed: i32,
+    }
+    fn display(w: &mut Window<Count>) {
+        w.state.displays += 1;
+        w.gl.clear_color(0.0, w.state.displays as f32 / 10.0, 0.0, 1.0);
+        w.gl.clear(COLOR_BUFFER_BIT);
+        w.swap_buffers();
+    }
+    fn idle(w: &mut Window<Count>) {
+        w.state.idles += 1;
+        // Redisplay every other idle turn.
+        if w.state.idles.is_multiple_of(2) {
+            w.post_redisplay();
+        }
+    }
+    fn keyboard(w: &mut Window<Count>, key: u8, _: i32, _: i32) {
+        if key == b'x' {
+            w.state.speed += 1;
+        }
+    }
+    let state = Count {
+        displays: 0,
+        idles: 0,
+        speed: 0,
+    };
+    let mut g = Glut::new(16, 8, 1, state).unwrap();
+    g.init_display_mode(glut::DOUBLE | glut::RGB | glut::DEPTH);
+    g.display_func(display);
+    g.idle_func(idle);
+    g.keyboard_func(keyboard);
+    let mut greens = Vec::new();
+    g.main_loop_headless(3, |_, frame| {
+        greens.push(frame.pixel(0, 0)[1]);
+        Ok(())
+    })
+    .unwrap();
+    // The first display comes unasked (the window appears), then one per
+    // two idle turns.
+    assert_eq!((g.window.state.displays, g.window.state.idles), (3, 4));
+    assert_eq!(greens, [26, 51, 77]);
+    g.key(b'x', 0, 0);
+    g.key(b'q', 0, 0);
+    assert_eq!(g.window.state.speed, 1);
+    assert_eq!(g.window.gl.viewport, Viewport::full(16, 8));
+    g.resize(8, 4);
+    assert_eq!(g.window.gl.viewport, Viewport::full(8, 4));
+
+    // A program without a display callback is told so.
+    let mut bare = Glut::new(4, 4, 1, ()).unwrap();
+    let e = bare.main_loop_headless(1, |_, _| Ok(())).unwrap_err();
+    assert!(e.to_string().contains("glutDisplayFunc"), "{e}");
+}
