@@ -378,3 +378,12 @@ pub fn mesh_draw(gl: &mut Context, m: &Mesh, normals: bool, texcoords: bool) {
     }
     gl.end();
 }
+
+/// `ref_rebind(w, h)`: the same context on a new colour and depth buffer
+/// of `w`x`h`, the viewport over it.
+pub fn ref_rebind(gl: &mut Context, w: u32, h: u32) {
+    if let Err(e) = gl.rebind(w, h) {
+        eprintln!("{e}");
+        std::process::exit(1);
+    }
+}

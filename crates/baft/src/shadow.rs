@@ -19,6 +19,7 @@
 use glam::{DVec3, DVec4, Mat4, Vec3, Vec4};
 
 use crate::error::{Error, Result};
+use crate::pipeline::CompareFunc;
 use crate::texture::cubemap;
 
 /// Exercise 1: where the ray from the light `s` through `v` meets the plane
@@ -91,6 +92,14 @@ impl ShadowMap {
     /// a planar map's view are lit (GL's CLAMP_TO_BORDER with a border depth
     /// of 1, compared with LEQUAL).
     pub fn visibility(&self, coord: Vec4, k: u32) -> f32 {
+        self.compare(coord, k, CompareFunc::Lequal)
+    }
+
+    /// [`ShadowMap::visibility`] with any comparison: the fraction of the
+    /// k x k texels around the point whose stored depth d passes
+    /// `func(point's depth, d)` (GL's `TEXTURE_COMPARE_FUNC`, LEQUAL for
+    /// shadows). Outside a planar map the stored depth is 1 (the border).
+    pub fn compare(&self, coord: Vec4, k: u32, func: CompareFunc) -> f32 {
         let k = k.max(1) as i32;
         // The k x k texels nearest to continuous texel coordinate u start at
         // ⌊u − k/2 + ½⌋ (for k = 1, the texel containing u).
@@ -117,7 +126,7 @@ impl ShadowMap {
                             // t grows upwards; rows are stored top first.
                             depth[((h - 1 - y) * w + x) as usize]
                         };
-                        if p.z <= stored {
+                        if func.test(p.z, stored) {
                             lit += 1;
                         }
                     }
@@ -145,7 +154,7 @@ impl ShadowMap {
                 for dj in 0..k {
                     for di in 0..k {
                         let (x, y) = ((i + di).clamp(0, n_px - 1), (j + dj).clamp(0, n_px - 1));
-                        if z <= faces[face][(y * n_px + x) as usize] {
+                        if func.test(z, faces[face][(y * n_px + x) as usize]) {
                             lit += 1;
                         }
                     }

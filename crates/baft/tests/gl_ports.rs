@@ -48,6 +48,10 @@ mod shadow_planar;
 #[allow(dead_code)]
 mod textbook_cube;
 
+#[path = "../../../examples/gl/shadow_map.rs"]
+#[allow(dead_code)]
+mod shadow_map;
+
 use baft::gl::Context;
 
 fn matches(name: &str, gl: &mut Context) {
@@ -140,4 +144,9 @@ fn the_lecture_program_shows_the_scene_files_frames() {
     })
     .unwrap();
     assert_eq!(compared, 4);
+}
+
+#[test]
+fn the_shadow_buffer_matches_the_reference() {
+    matches("shadow_map", &mut shadow_map::draw());
 }

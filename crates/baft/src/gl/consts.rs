@@ -219,3 +219,10 @@ pub const NICEST: GLenum = 0x1102;
 // Booleans, as GL passes them to the integer calls.
 pub const FALSE: i32 = 0;
 pub const TRUE: i32 = 1;
+
+// Depth textures (GL 1.4, ARB_depth_texture and ARB_shadow).
+pub const NONE: GLenum = 0;
+pub const DEPTH_TEXTURE_MODE: GLenum = 0x884B;
+pub const TEXTURE_COMPARE_MODE: GLenum = 0x884C;
+pub const TEXTURE_COMPARE_FUNC: GLenum = 0x884D;
+pub const COMPARE_R_TO_TEXTURE: GLenum = 0x884E;

@@ -793,6 +793,21 @@ impl Context {
         self.pending = false;
     }
 
+    /// Binds the context to a new framebuffer of `width`x`height` (what
+    /// `OSMesaMakeCurrent` with another buffer does; the reference harness's
+    /// `ref_rebind`): what was drawn so far is rendered into the old one,
+    /// which is then let go; the viewport covers the new one. All other
+    /// state stays.
+    pub fn rebind(&mut self, width: u32, height: u32) -> Result<()> {
+        self.flush();
+        let target = Target::new(width, height)?;
+        self.frame.reset(width, height)?;
+        (self.width, self.height, self.target) = (width, height, target);
+        self.viewport = Viewport::full(width, height);
+        self.scissor = [0, 0, width as i32, height as i32];
+        Ok(())
+    }
+
     /// `glFinish` (and `glFlush`): everything drawn so far is in the
     /// framebuffer.
     pub fn finish(&mut self) {

@@ -7,7 +7,8 @@ use std::sync::Arc;
 use glam::Vec4;
 
 use super::*;
-use crate::pipeline::{TexEnv, TexEnvMode, TexGen, TexGenMode, TextureUnit};
+use crate::pipeline::{DepthCompare, TexEnv, TexEnvMode, TexGen, TexGenMode, TextureUnit};
+use crate::shadow::ShadowMap;
 use crate::texture::{Format, MagFilter, MinFilter, SamplerParams, TexImage, Texture, Wrap};
 
 /// What a texture name is bound as (fixed by its first binding).
@@ -26,6 +27,14 @@ pub(super) struct TexObject {
     faces: Vec<Vec<Option<(TexImage, Format)>>>,
     params: SamplerParams,
     built: Option<Option<Arc<Texture>>>,
+    /// A depth texture's level 0 (`CopyTexImage2D` with
+    /// `DEPTH_COMPONENT`): width, height and depths, rows top first.
+    depth: Option<Arc<ShadowMap>>,
+    /// `TEXTURE_COMPARE_MODE` is `COMPARE_R_TO_TEXTURE`.
+    compare: bool,
+    compare_func: CompareFunc,
+    /// `DEPTH_TEXTURE_MODE`: how a depth (or its comparison) reads.
+    depth_mode: Format,
 }
 
 impl Default for TexObject {
@@ -35,6 +44,10 @@ impl Default for TexObject {
             faces: vec![Vec::new(); 6],
             params: SamplerParams::default(),
             built: None,
+            depth: None,
+            compare: false,
+            compare_func: CompareFunc::Lequal,
+            depth_mode: Format::Luminance,
         }
     }
 }
@@ -53,6 +66,28 @@ impl TexObject {
 
     fn build(&self) -> Option<Texture> {
         let kind = self.kind?;
+        if let Some(map) = &self.depth {
+            // Without the comparison a depth texture reads its depths as
+            // DEPTH_TEXTURE_MODE says (to 8 bits: baft's colour texels).
+            let ShadowMap::Planar {
+                width,
+                height,
+                depth,
+            } = &**map
+            else {
+                return None;
+            };
+            let texels = (0..*height as usize)
+                .rev()
+                .flat_map(|row| &depth[row * *width as usize..][..*width as usize])
+                .map(|&d| {
+                    let v = (d.clamp(0.0, 1.0) * 255.0).round() as u8;
+                    [v, v, v, v]
+                })
+                .collect();
+            let image = TexImage::new(*width, *height, texels).ok()?;
+            return Some(Texture::new(self.depth_mode, image));
+        }
         let faces = if kind == Kind::Cube { 6 } else { 1 };
         let mipmapped = self.params.min_filter.uses_mipmaps();
         let mut chains = Vec::with_capacity(faces);
@@ -321,6 +356,89 @@ impl Context {
             levels.resize(level + 1, None);
         }
         levels[level] = Some((image, stored));
+        object.depth = None;
+        object.built = None;
+    }
+
+    /// `glCopyTexImage2D(target, level, internal, x, y, width, height,
+    /// border)`: the framebuffer's rectangle (window coordinates, y up)
+    /// becomes the texture's image: its colour, or with `DEPTH_COMPONENT`
+    /// its depths, which makes a depth texture (level 0 of a 2-D texture).
+    #[allow(clippy::too_many_arguments)] // GL's own signature
+    pub fn copy_tex_image_2d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal: GLenum,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+        border: i32,
+    ) {
+        if self.inside_begin() {
+            return;
+        }
+        let Some((kind, face)) = image_target(target) else {
+            return self.fail(INVALID_ENUM);
+        };
+        let (fw, fh) = (self.width as i32, self.height as i32);
+        if border != 0 || level < 0 || width < 1 || height < 1 {
+            return self.fail(INVALID_VALUE);
+        }
+        self.flush();
+        // Rows of the rectangle, top first, as the target stores them;
+        // pixels outside the framebuffer read as 0 (GL leaves them undefined).
+        let rows_top_first = (0..height).rev().map(|j| y + j);
+        if internal == DEPTH_COMPONENT {
+            if kind != Kind::TwoD || level != 0 {
+                return self.fail(INVALID_OPERATION);
+            }
+            let depths = self.target.depths();
+            let mut depth = Vec::with_capacity((width * height) as usize);
+            for wy in rows_top_first {
+                for wx in x..x + width {
+                    let inside = (0..fw).contains(&wx) && (0..fh).contains(&wy);
+                    depth.push(if inside {
+                        depths[((fh - 1 - wy) * fw + wx) as usize]
+                    } else {
+                        0.0
+                    });
+                }
+            }
+            let object = self.bound(kind);
+            object.depth = Some(Arc::new(ShadowMap::Planar {
+                width: width as u32,
+                height: height as u32,
+                depth,
+            }));
+            object.built = None;
+            return;
+        }
+        let Some(stored) = internal_format(internal as i32) else {
+            return self.fail(INVALID_VALUE);
+        };
+        // Texture rows go bottom first (row 0 is t = 0).
+        let mut texels = Vec::with_capacity((width * height) as usize);
+        for wy in y..y + height {
+            for wx in x..x + width {
+                let inside = (0..fw).contains(&wx) && (0..fh).contains(&wy);
+                texels.push(if inside {
+                    self.target.pixel(wx as u32, (fh - 1 - wy) as u32)
+                } else {
+                    [0; 4]
+                });
+            }
+        }
+        let image = TexImage::new(width as u32, height as u32, texels).expect("a valid size");
+        let object = self.bound(kind);
+        object.depth = None;
+        let levels = &mut object.faces[face];
+        let level = level as usize;
+        if levels.len() <= level {
+            levels.resize(level + 1, None);
+        }
+        levels[level] = Some((image, stored));
         object.built = None;
     }
 
@@ -360,6 +478,37 @@ impl Context {
             })
         };
         let value = values.first().copied().unwrap_or(0.0);
+        if matches!(
+            name,
+            TEXTURE_COMPARE_MODE | TEXTURE_COMPARE_FUNC | DEPTH_TEXTURE_MODE
+        ) {
+            let depth_mode = |e| {
+                Some(match e? {
+                    LUMINANCE => Format::Luminance,
+                    INTENSITY => Format::Intensity,
+                    ALPHA => Format::Alpha,
+                    _ => return None,
+                })
+            };
+            let compare = |e| match e? {
+                NONE => Some(false),
+                COMPARE_R_TO_TEXTURE => Some(true),
+                _ => None,
+            };
+            let object = self.bound(kind);
+            let ok = match name {
+                TEXTURE_COMPARE_MODE => compare(e).map(|c| object.compare = c),
+                TEXTURE_COMPARE_FUNC => e
+                    .and_then(Context::compare_func)
+                    .map(|f| object.compare_func = f),
+                _ => depth_mode(e).map(|m| object.depth_mode = m),
+            };
+            object.built = None;
+            if ok.is_none() {
+                self.fail(INVALID_ENUM);
+            }
+            return;
+        }
         let mut params = self.bound(kind).params;
         let min_filter = |e| {
             Some(match e? {
@@ -526,10 +675,19 @@ impl Context {
             self.active = u;
             let object = self.bound(kind);
             let params = object.params;
+            let compare = match (&object.depth, object.compare) {
+                (Some(map), true) => Some(DepthCompare {
+                    map: Arc::clone(map),
+                    func: object.compare_func,
+                    result: object.depth_mode,
+                }),
+                _ => None,
+            };
             let texture = object.texture();
             self.active = saved;
             let Some(texture) = texture else { continue };
             let mut t = TextureUnit::new(texture, params);
+            t.compare = compare;
             t.env = unit.env;
             t.seamless = self.caps.cube_map_seamless;
             for k in 0..4 {

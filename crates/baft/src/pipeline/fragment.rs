@@ -15,7 +15,7 @@ use super::state::MAX_TEXTURE_UNITS;
 use super::state::{
     AlphaTest, Blend, BlendFactor, CompareFunc, DepthState, DrawState, TexEnv, TexEnvMode,
 };
-use super::state::{FragmentView, MIP_COLORS, ShadowTest, StencilState, TexGen};
+use super::state::{DepthCompare, FragmentView, MIP_COLORS, ShadowTest, StencilState, TexGen};
 use super::vertex::{Layout, MAX_SHADOWS, generate};
 use crate::light::{Lighting, Shade};
 use crate::texture::sampler::LevelChoice;
@@ -31,6 +31,9 @@ pub(crate) enum Lookup<'f> {
     TwoD(Sampler<'f>),
     /// A cube map in direction (s, t, r).
     Cube(CubeSampler<'f>),
+    /// A depth texture compared with r/q at (s/q, t/q): the comparison, and
+    /// the k x k texels it averages (1 NEAREST, 2 LINEAR).
+    Depth(&'f DepthCompare, u32),
 }
 
 /// One texture unit prepared for a draw.
@@ -80,6 +83,7 @@ impl Unit<'_> {
                 )
             }
             Lookup::Cube(sampler) => sampler.lod(&c.map(Vec4::truncate)),
+            Lookup::Depth(..) => 0.0,
         }
     }
 
@@ -92,6 +96,14 @@ impl Unit<'_> {
                 sampler.sample(c.x * inv_q, c.y * inv_q, lambda)
             }
             Lookup::Cube(sampler) => sampler.sample(c.truncate(), lambda),
+            Lookup::Depth(compare, k) => {
+                let v = compare.map.compare(c, *k, compare.func);
+                match compare.result {
+                    Format::Intensity => Vec4::splat(v),
+                    Format::Alpha => Vec4::new(0.0, 0.0, 0.0, v),
+                    _ => Vec4::new(v, v, v, 1.0),
+                }
+            }
         }
     }
 }
@@ -115,7 +127,7 @@ pub(crate) fn view_color(
     match view {
         FragmentView::TexCoords => {
             let (s, t) = match unit.lookup {
-                Lookup::TwoD(_) => (c.x / c.w, c.y / c.w),
+                Lookup::TwoD(_) | Lookup::Depth(..) => (c.x / c.w, c.y / c.w),
                 Lookup::Cube(_) => (c.x, c.y),
             };
             Vec4::new(s - s.floor(), t - t.floor(), 0.0, 1.0)
@@ -126,6 +138,10 @@ pub(crate) fn view_color(
             let sampler = match &unit.lookup {
                 Lookup::TwoD(sampler) => sampler,
                 Lookup::Cube(cube) => cube.face(0),
+                // One level, never magnified or minified: level 0's band.
+                Lookup::Depth(..) => {
+                    return (Vec3::from_array(MIP_COLORS[0]) * 0.5).extend(1.0);
+                }
             };
             let rgb = match sampler.levels_for(lambda) {
                 LevelChoice::One(d, _) => band(d),
@@ -183,13 +199,17 @@ impl<'f> Shader<'f> {
             .take(layout.units)
             .enumerate()
             .filter_map(|(k, unit)| {
-                let lookup = match unit.texture.kind() {
-                    TextureKind::TwoD => Lookup::TwoD(Sampler::new(
+                let lookup = match (&unit.compare, unit.texture.kind()) {
+                    (Some(compare), _) => {
+                        let linear = unit.sampler.mag_filter == MagFilter::Linear;
+                        Lookup::Depth(compare, if linear { 2 } else { 1 })
+                    }
+                    (None, TextureKind::TwoD) => Lookup::TwoD(Sampler::new(
                         &unit.texture,
                         &unit.sampler,
                         unit.env.lod_bias,
                     )?),
-                    TextureKind::Cube => Lookup::Cube(CubeSampler::new(
+                    (None, TextureKind::Cube) => Lookup::Cube(CubeSampler::new(
                         &unit.texture,
                         &unit.sampler,
                         unit.env.lod_bias,
@@ -217,7 +237,14 @@ impl<'f> Shader<'f> {
                 Some(Unit {
                     lookup,
                     env,
-                    format: unit.texture.format(),
+                    format: match &unit.compare {
+                        // The comparison's result is a texel of this format.
+                        Some(c) => match c.result {
+                            Format::Intensity | Format::Alpha => c.result,
+                            _ => Format::Luminance,
+                        },
+                        None => unit.texture.format(),
+                    },
                     coords: layout.tex[k],
                     needs_lod,
                     fragment_texgen,

@@ -256,6 +256,25 @@ pub struct TextureUnit {
     pub matrix: Mat4,
     /// Cube maps: filter across face edges (GL 3.2's seamless cube maps).
     pub seamless: bool,
+    /// A depth texture compared with each fragment's r/q (GL 1.4's
+    /// `TEXTURE_COMPARE_MODE = COMPARE_R_TO_TEXTURE`): the unit then reads
+    /// this instead of `texture`.
+    pub compare: Option<DepthCompare>,
+}
+
+/// A depth texture with its comparison (GL 1.5 §3.8.14): each fragment's
+/// r/q against the depth stored at (s/q, t/q), giving 1 where `func`
+/// holds and 0 where not (averaged over the 2x2 texels around the point
+/// under LINEAR filtering), then a colour by `result`, GL's
+/// `DEPTH_TEXTURE_MODE`: luminance (v, v, v, 1), intensity (v, v, v, v)
+/// or alpha (0, 0, 0, v).
+#[derive(Clone, Debug, PartialEq)]
+pub struct DepthCompare {
+    /// The depths, a planar map (rows top first).
+    pub map: Arc<crate::shadow::ShadowMap>,
+    pub func: CompareFunc,
+    /// Luminance, intensity or alpha (other formats read as luminance).
+    pub result: crate::texture::Format,
 }
 
 impl TextureUnit {
@@ -269,6 +288,7 @@ impl TextureUnit {
             texgen: TexGen::default(),
             matrix: Mat4::IDENTITY,
             seamless: false,
+            compare: None,
         }
     }
 }
