@@ -31,8 +31,8 @@ use crate::light::Light;
 use crate::light::{LightModel, Lighting, MAX_LIGHTS, Material};
 use crate::pipeline::{
     AlphaTest, Blend, BlendFactor, Clear, CompareFunc, CullFace, DrawState, Frame, FrontFace,
-    MAX_TEXTURE_UNITS as UNITS, PolygonOffset, Primitive, Renderer, ShadeModel, Target, Vertex,
-    Viewport,
+    MAX_TEXTURE_UNITS as UNITS, PolygonOffset, Primitive, Renderer, ShadeModel, StencilOp,
+    StencilState, Target, Vertex, Viewport,
 };
 use crate::transform::{self, MatrixStack, StackError};
 
@@ -63,6 +63,7 @@ struct Caps {
     blend: bool,
     alpha_test: bool,
     scissor_test: bool,
+    stencil_test: bool,
     cube_map_seamless: bool,
     lights: [bool; MAX_LIGHTS],
 }
@@ -102,6 +103,9 @@ pub struct Context {
     color_mask: [bool; 4],
     polygon_offset: PolygonOffset,
     blend_func: (BlendFactor, BlendFactor),
+    blend_color: Vec4,
+    stencil: StencilState,
+    clear_stencil: u8,
     alpha_func: (CompareFunc, f32),
     scissor: [i32; 4],
 
@@ -156,6 +160,9 @@ impl Context {
                 units: 0.0,
             },
             blend_func: (BlendFactor::One, BlendFactor::Zero),
+            blend_color: Vec4::ZERO,
+            stencil: StencilState::test(CompareFunc::Always, 0),
+            clear_stencil: 0,
             alpha_func: (CompareFunc::Always, 0.0),
             scissor: [0, 0, width as i32, height as i32],
             lights,
@@ -537,6 +544,11 @@ impl Context {
         self.current.texcoords[0] = Vec4::new(s, t, r, q);
     }
 
+    /// `glMultiTexCoord2f(TEXTURE0 + i, s, t)`.
+    pub fn multi_tex_coord2f(&mut self, unit: GLenum, s: f32, t: f32) {
+        self.multi_tex_coord4f(unit, s, t, 0.0, 1.0);
+    }
+
     /// `glMultiTexCoord4f(TEXTURE0 + i, …)`.
     pub fn multi_tex_coord4f(&mut self, unit: GLenum, s: f32, t: f32, r: f32, q: f32) {
         match unit.checked_sub(TEXTURE0).map(|u| u as usize) {
@@ -570,12 +582,13 @@ impl Context {
             BLEND => c.blend,
             ALPHA_TEST => c.alpha_test,
             SCISSOR_TEST => c.scissor_test,
+            STENCIL_TEST => c.stencil_test,
             TEXTURE_CUBE_MAP_SEAMLESS => c.cube_map_seamless,
             TEXTURE_2D => unit.enabled_2d,
             TEXTURE_CUBE_MAP => unit.enabled_cube,
             TEXTURE_GEN_S..=TEXTURE_GEN_Q => unit.gen_enabled[(cap - TEXTURE_GEN_S) as usize],
             LIGHT0..=LIGHT7 => c.lights[(cap - LIGHT0) as usize],
-            DITHER | MULTISAMPLE | RESCALE_NORMAL | COLOR_MATERIAL | STENCIL_TEST => false,
+            DITHER | MULTISAMPLE | RESCALE_NORMAL | COLOR_MATERIAL => false,
             _ => {
                 self.fail(INVALID_ENUM);
                 false
@@ -598,6 +611,7 @@ impl Context {
             BLEND => c.blend = on,
             ALPHA_TEST => c.alpha_test = on,
             SCISSOR_TEST => c.scissor_test = on,
+            STENCIL_TEST => c.stencil_test = on,
             TEXTURE_CUBE_MAP_SEAMLESS => c.cube_map_seamless = on,
             TEXTURE_2D => unit.enabled_2d = on,
             TEXTURE_CUBE_MAP => unit.enabled_cube = on,
@@ -706,12 +720,81 @@ impl Context {
                 DST_ALPHA => BlendFactor::DstAlpha,
                 ONE_MINUS_DST_ALPHA => BlendFactor::OneMinusDstAlpha,
                 SRC_ALPHA_SATURATE if is_src => BlendFactor::SrcAlphaSaturate,
+                CONSTANT_COLOR => BlendFactor::ConstantColor,
+                ONE_MINUS_CONSTANT_COLOR => BlendFactor::OneMinusConstantColor,
+                CONSTANT_ALPHA => BlendFactor::ConstantAlpha,
+                ONE_MINUS_CONSTANT_ALPHA => BlendFactor::OneMinusConstantAlpha,
                 _ => return None,
             })
         };
         match (factor(src, true), factor(dst, false)) {
             (Some(s), Some(d)) => self.blend_func = (s, d),
             _ => self.fail(INVALID_ENUM),
+        }
+    }
+
+    /// `glBlendColor`, clamped to [0, 1].
+    pub fn blend_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        if !self.inside_begin() {
+            self.blend_color = Vec4::new(r, g, b, a).clamp(Vec4::ZERO, Vec4::ONE);
+        }
+    }
+
+    /// `glStencilFunc(func, ref, mask)`: the reference is clamped to the
+    /// 8-bit buffer's range.
+    pub fn stencil_func(&mut self, func: GLenum, reference: i32, mask: u32) {
+        if self.inside_begin() {
+            return;
+        }
+        match Self::compare_func(func) {
+            Some(f) => {
+                self.stencil.func = f;
+                self.stencil.reference = reference.clamp(0, 255) as u8;
+                self.stencil.mask = mask as u8;
+            }
+            None => self.fail(INVALID_ENUM),
+        }
+    }
+
+    /// `glStencilOp(fail, zfail, zpass)`.
+    pub fn stencil_op(&mut self, fail: GLenum, depth_fail: GLenum, pass: GLenum) {
+        if self.inside_begin() {
+            return;
+        }
+        let op = |e: GLenum| {
+            Some(match e {
+                KEEP => StencilOp::Keep,
+                ZERO => StencilOp::Zero,
+                REPLACE => StencilOp::Replace,
+                INCR => StencilOp::Incr,
+                DECR => StencilOp::Decr,
+                INVERT => StencilOp::Invert,
+                _ => return None,
+            })
+        };
+        match (op(fail), op(depth_fail), op(pass)) {
+            (Some(f), Some(d), Some(p)) => {
+                (
+                    self.stencil.fail,
+                    self.stencil.depth_fail,
+                    self.stencil.pass,
+                ) = (f, d, p);
+            }
+            _ => self.fail(INVALID_ENUM),
+        }
+    }
+
+    /// `glStencilMask`: which bits of the stencil buffer are written.
+    pub fn stencil_mask(&mut self, mask: u32) {
+        if !self.inside_begin() {
+            self.stencil.write_mask = mask as u8;
+        }
+    }
+
+    /// `glClearStencil`.
+    pub fn clear_stencil(&mut self, s: i32) {
+        if !self.inside_begin() {
+            self.clear_stencil = s as u8;
         }
     }
 
@@ -772,7 +855,7 @@ impl Context {
         let clear = Clear {
             color: (mask & COLOR_BUFFER_BIT != 0).then_some(self.clear_color),
             depth: (mask & DEPTH_BUFFER_BIT != 0).then_some(self.clear_depth),
-            stencil: (mask & STENCIL_BUFFER_BIT != 0).then_some(0),
+            stencil: (mask & STENCIL_BUFFER_BIT != 0).then_some(self.clear_stencil),
         };
         self.frame.clear(clear);
         self.pending = true;
@@ -909,13 +992,14 @@ impl Context {
         state.blend = self.caps.blend.then_some(Blend {
             src: self.blend_func.0,
             dst: self.blend_func.1,
-            color: Vec4::ZERO,
+            color: self.blend_color,
         });
         state.alpha_test = self.caps.alpha_test.then_some(AlphaTest {
             func: self.alpha_func.0,
             reference: self.alpha_func.1,
         });
         state.scissor = self.caps.scissor_test.then_some(self.scissor);
+        state.stencil = self.caps.stencil_test.then_some(self.stencil);
         if self.caps.lighting {
             state.lighting = Some(Lighting {
                 lights: self
