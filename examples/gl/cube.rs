@@ -1,7 +1,7 @@
 //! Scenes cube_t0 / cube_t30: the textbook rotating textured cube (Hill
 //! ch. 8), ported line for line from `../shared/reference/gl/cube.c`.
 //!
-//!     cargo run --release -p baft --example cube -- -o cube.png 20 -30
+//!     cargo run --release -p baft-cli --example cube -- -o cube.png 20 -30
 
 // The C's index loops are kept as they are, so the port reads line for line.
 #![allow(clippy::needless_range_loop)]

@@ -3,7 +3,7 @@
 //! skybox variant first draws the cube map as the background. Ported line
 //! for line from `../shared/reference/gl/cubemap_reflect.c`.
 //!
-//!     cargo run --release -p baft --example cubemap_reflect -- -o reflect.png [skybox|noskybox]
+//!     cargo run --release -p baft-cli --example cubemap_reflect -- -o reflect.png [skybox|noskybox]
 
 mod common;
 

@@ -2,7 +2,7 @@
 //! wrapped with the mandrill, s = θ/2π, t = (z − zA)/(zB − zA), ported line
 //! for line from `../shared/reference/gl/cylinder_wrap.c`.
 //!
-//!     cargo run --release -p baft --example cylinder_wrap -- -o cylinder.png
+//!     cargo run --release -p baft-cli --example cylinder_wrap -- -o cylinder.png
 
 mod common;
 

@@ -2,7 +2,7 @@
 //! a large repeating textured floor seen at a grazing angle, ported line for
 //! line from `../shared/reference/gl/floor.c`.
 //!
-//!     cargo run --release -p baft --example floor -- -o floor.png mipmap mandrill
+//!     cargo run --release -p baft-cli --example floor -- -o floor.png mipmap mandrill
 
 mod common;
 

@@ -1,7 +1,7 @@
 //! Scene quad_fakesphere: the textbook textured quad with the fakeSphere
 //! texture, ported line for line from `../shared/reference/gl/quad_fakesphere.c`.
 //!
-//!     cargo run --release -p baft --example quad_fakesphere -- -o quad.png
+//!     cargo run --release -p baft-cli --example quad_fakesphere -- -o quad.png
 
 mod common;
 

@@ -2,7 +2,7 @@
 //! buffer (ARB_shadow depth compare, EYE_LINEAR texgen), ported line for
 //! line from `../shared/reference/gl/shadow_map.c`.
 //!
-//!     cargo run --release -p baft --example shadow_map -- -o shadow.png
+//!     cargo run --release -p baft-cli --example shadow_map -- -o shadow.png
 
 mod common;
 mod shadow_scene;

@@ -2,7 +2,7 @@
 //! y = 0 from the point light S, ported line for line from
 //! `../shared/reference/gl/shadow_planar.c`.
 //!
-//!     cargo run --release -p baft --example shadow_planar -- -o planar.png
+//!     cargo run --release -p baft-cli --example shadow_planar -- -o planar.png
 
 mod common;
 mod shadow_scene;

@@ -2,7 +2,7 @@
 //! texture, GL_MODULATE and GL_SEPARATE_SPECULAR_COLOR, ported line for line
 //! from `../shared/reference/gl/sphere_modulate.c`.
 //!
-//!     cargo run --release -p baft --example sphere_modulate -- -o sphere.png
+//!     cargo run --release -p baft-cli --example sphere_modulate -- -o sphere.png
 
 mod common;
 

@@ -1,7 +1,7 @@
 //! Scene spheremap_env: a UV sphere with GL_SPHERE_MAP texgen on S and T,
 //! GL_REPLACE, ported line for line from `../shared/reference/gl/spheremap_env.c`.
 //!
-//!     cargo run --release -p baft --example spheremap_env -- -o spheremap.png
+//!     cargo run --release -p baft-cli --example spheremap_env -- -o spheremap.png
 
 mod common;
 

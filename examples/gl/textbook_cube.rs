@@ -2,13 +2,15 @@
 //! OpenGL*, ch. 8): a cube with a texture on each face, turning. Ported
 //! line for line; `docs/porting.md` has the C beside it.
 //!
-//!     cargo run --release -p baft --example textbook_cube -- --frames 60 -o frames/%03d.png
+//!     cargo run --release -p baft-cli --example textbook_cube -- --frames 60 -o frames/%03d.png
+//!     cargo run --release -p baft-cli --example textbook_cube -- --window
 //!
 //! Headless, it writes the first `--frames N` frames it shows (frame k is
 //! `baft render examples/textbook-cube.toml --frame k`); `-o` takes a file
 //! name with `%03d` (or `%d`) for the frame number, or one file for one
-//! frame. The keys (x, X, y, Y, s) change the speeds when it runs in a
-//! window.
+//! frame. With `--window` it runs in a window (Escape closes it; with
+//! `--frames N` it closes after N frames, `-o` saving the last); the keys
+//! x, X, y, Y and s change the speeds.
 
 use std::path::{Path, PathBuf};
 
@@ -307,17 +309,28 @@ fn main() {
             .position(|a| a == flag)
             .and_then(|i| args.get(i + 1))
     };
-    let frames: u64 = value("--frames").and_then(|v| v.parse().ok()).unwrap_or(1);
-    let Some(pattern) = value("-o") else {
-        eprintln!(
-            "usage: textbook_cube [--frames N] -o OUT%03d.png (a window needs `baft`'s viewer)"
-        );
-        std::process::exit(2);
-    };
+    let frames: Option<u64> = value("--frames").and_then(|v| v.parse().ok());
+    let pattern = value("-o");
     let mut glut = program(0);
-    let result = glut.main_loop_headless(frames, |k, frame| {
-        baft::output::save_png(frame, &frame_path(pattern, k))
-    });
+    let result = if args.iter().any(|a| a == "--window") {
+        // glutMainLoop in a window; -o then saves the last frame shown.
+        baft_cli::window::run_glut(&mut glut, "rotating textured cube", frames).and_then(|last| {
+            match (pattern, last) {
+                (Some(path), Some(frame)) => baft::output::save_png(&frame, Path::new(path)),
+                _ => Ok(()),
+            }
+        })
+    } else {
+        let Some(pattern) = pattern else {
+            eprintln!(
+                "usage: textbook_cube [--frames N] -o OUT%03d.png, or --window [--frames N] [-o LAST.png]"
+            );
+            std::process::exit(2);
+        };
+        glut.main_loop_headless(frames.unwrap_or(1), |k, frame| {
+            baft::output::save_png(frame, &frame_path(pattern, k))
+        })
+    };
     if let Err(e) = result {
         eprintln!("{e}");
         std::process::exit(1);

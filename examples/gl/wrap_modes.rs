@@ -2,7 +2,7 @@
 //! in GL_REPEAT, GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT, GL_CLAMP_TO_BORDER
 //! (red), ported line for line from `../shared/reference/gl/wrap_modes.c`.
 //!
-//!     cargo run --release -p baft --example wrap_modes -- -o wrap.png
+//!     cargo run --release -p baft-cli --example wrap_modes -- -o wrap.png
 
 // The C's index loops are kept as they are, so the port reads line for line.
 #![allow(clippy::needless_range_loop)]

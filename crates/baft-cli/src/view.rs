@@ -31,7 +31,6 @@
 //! render thread handing frames over.
 
 use std::collections::VecDeque;
-use std::num::NonZeroU32;
 use std::path::PathBuf;
 use std::rc::Rc;
 use std::time::{Duration, Instant};
@@ -41,11 +40,12 @@ use baft::scene::{FilterChoice, RenderOptions, Scene, TextureOverride};
 use baft::texture::Wrap;
 use baft::{Error, Renderer, Target};
 use winit::application::ApplicationHandler;
-use winit::dpi::PhysicalSize;
 use winit::event::{ElementState, KeyEvent, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
 use winit::keyboard::{Key as WinitKey, NamedKey};
 use winit::window::{Window, WindowId};
+
+use baft_cli::window::{Presenter, SurfacePresenter, to_0rgb, window_error};
 
 use crate::parse_size;
 
@@ -96,21 +96,6 @@ pub fn run(args: Args) -> baft::Result<()> {
         Some(e) => Err(e),
         None => Ok(()),
     }
-}
-
-/// The one sentence for a window that cannot be opened or drawn into.
-fn window_error(e: &dyn std::fmt::Display) -> Error {
-    let text = e.to_string();
-    // winit's OS errors start with the source location: "os error at
-    // src/…/mod.rs:123: message"; the user needs only the message.
-    let text = match text.strip_prefix("os error at ") {
-        Some(rest) => rest.split_once(": ").map_or(rest, |(_, m)| m),
-        None => &text,
-    };
-    Error::Parameter(format!(
-        "cannot open a window: {} (is DISPLAY set?)",
-        text.trim_end_matches('.')
-    ))
 }
 
 /// What the viewer's keys do (the window maps its keys onto these).
@@ -182,12 +167,6 @@ pub enum Response {
     /// The frame was saved to this file.
     Saved(PathBuf),
     Quit,
-}
-
-/// The front buffer: something that shows a whole frame of 0RGB pixels
-/// (`0x00RRGGBB`, rows top first).
-pub trait Presenter {
-    fn present(&mut self, width: u32, height: u32, pixels: &[u32]) -> Result<(), String>;
 }
 
 /// The filters in the order `f` cycles through them.
@@ -468,33 +447,11 @@ impl Viewer {
     }
 }
 
-/// RGBA8 to softbuffer's `0x00RRGGBB`.
-fn to_0rgb([r, g, b, _]: [u8; 4]) -> u32 {
-    (u32::from(r) << 16) | (u32::from(g) << 8) | u32::from(b)
-}
-
 /// At least 1x1, at most what a target can hold.
 fn clamp_size((width, height): (u32, u32)) -> (u32, u32) {
     let width = width.clamp(1, MAX_TARGET_SIZE);
     let max_height = (MAX_TARGET_PIXELS / u64::from(width)).min(u64::from(MAX_TARGET_SIZE));
     (width, height.clamp(1, max_height as u32))
-}
-
-/// The window's front buffer.
-struct SurfacePresenter {
-    surface: softbuffer::Surface<Rc<Window>, Rc<Window>>,
-}
-
-impl Presenter for SurfacePresenter {
-    fn present(&mut self, width: u32, height: u32, pixels: &[u32]) -> Result<(), String> {
-        let (Some(w), Some(h)) = (NonZeroU32::new(width), NonZeroU32::new(height)) else {
-            return Ok(());
-        };
-        self.surface.resize(w, h).map_err(|e| e.to_string())?;
-        let mut buffer = self.surface.buffer_mut().map_err(|e| e.to_string())?;
-        buffer.copy_from_slice(pixels);
-        buffer.present().map_err(|e| e.to_string())
-    }
 }
 
 /// The `winit` application around a [`Viewer`].
@@ -515,19 +472,9 @@ impl App {
     }
 
     fn open(&mut self, event_loop: &ActiveEventLoop) -> baft::Result<()> {
-        let (width, height) = self.viewer.size();
-        let attributes = Window::default_attributes()
-            .with_title(self.viewer.title())
-            .with_inner_size(PhysicalSize::new(width, height));
-        let window = Rc::new(
-            event_loop
-                .create_window(attributes)
-                .map_err(|e| window_error(&e))?,
-        );
-        let context = softbuffer::Context::new(window.clone()).map_err(|e| window_error(&e))?;
-        let surface =
-            softbuffer::Surface::new(&context, window.clone()).map_err(|e| window_error(&e))?;
-        self.presenter = Some(SurfacePresenter { surface });
+        let (window, presenter) =
+            SurfacePresenter::open(event_loop, &self.viewer.title(), self.viewer.size())?;
+        self.presenter = Some(presenter);
         window.request_redraw();
         self.window = Some(window);
         Ok(())

@@ -6,6 +6,7 @@
 // program includes common.h), so the harness is compiled once per port here.
 #![allow(clippy::duplicate_mod)]
 
+#[path = "../../baft/tests/common/mod.rs"]
 mod common;
 
 #[path = "../../../examples/gl/quad_fakesphere.rs"]
@@ -149,4 +150,50 @@ fn the_lecture_program_shows_the_scene_files_frames() {
 #[test]
 fn the_shadow_buffer_matches_the_reference() {
     matches("shadow_map", &mut shadow_map::draw());
+}
+
+/// The example program built beside this test (cargo builds the examples
+/// for `cargo test`): target/PROFILE/examples/NAME.
+fn example(name: &str) -> std::path::PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let profile = exe.parent().unwrap().parent().unwrap();
+    profile.join("examples").join(name)
+}
+
+/// The lecture's program in a window (GLUT's loop on winit): with a
+/// display (CI runs under Xvfb) it shows frames and, closing after five,
+/// saves the last one shown, which is the fifth frame of the headless run;
+/// without one it says so in one sentence.
+#[test]
+fn the_lecture_program_runs_in_a_window_and_headless_alike() {
+    let dir = tempfile::tempdir().unwrap();
+    let last = dir.path().join("last.png");
+    let run = std::process::Command::new(example("textbook_cube"))
+        .args(["--window", "--frames", "5", "-o", last.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    if std::env::var_os("DISPLAY").is_none() {
+        assert!(!run.status.success());
+        assert!(stderr.contains("cannot open a window"), "{stderr}");
+        assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
+        eprintln!("no DISPLAY: the window was not opened (run under xvfb-run to open it)");
+        return;
+    }
+    assert!(run.status.success(), "{stderr}");
+    let (w, h, shown) = common::read_png(&last);
+    assert_eq!((w, h), (640, 480));
+    let mut glut = textbook_cube::program(2);
+    let mut fifth = None;
+    glut.main_loop_headless(5, |k, frame| {
+        if k == 4 {
+            fifth = Some(frame.to_rgb8());
+        }
+        Ok(())
+    })
+    .unwrap();
+    assert!(
+        fifth.unwrap() == shown,
+        "the window's fifth frame is not the headless one"
+    );
 }
