@@ -13,7 +13,7 @@ use baft::gl::{self, Context, GLenum};
 use baft::texture::{RowOrder, TexImage, load_image, mipmap};
 
 /// Why a script did not run: a command or enumerant baft's front end does
-/// not have (points and lines, say), or a failure.
+/// not have, or a failure.
 #[derive(Debug)]
 enum Stop {
     Unsupported(String),
@@ -154,9 +154,6 @@ impl Interp {
             }
             "glBegin" => {
                 let m = e(0)?;
-                if m < gl::TRIANGLES {
-                    return Err(Stop::Unsupported("points and lines".into()));
-                }
                 self.gl().begin(m);
             }
             "glEnd" => self.gl().end(),
@@ -569,4 +566,39 @@ fn every_oracle_script_draws_what_llvmpipe_drew() {
         report.join("\n")
     );
     assert_eq!(matched, scripts.len());
+}
+
+/// Points and lines cover few pixels, so the whole picture's tolerance
+/// says little about them: among the pixels either picture draws (not the
+/// background), none may be off by more than 8/255.
+#[test]
+fn points_and_lines_cover_the_pixels_llvmpipe_covers() {
+    let root = common::repo();
+    for (name, background) in [
+        ("prims_lines_points", [26u8, 26, 38]),
+        ("prims_lines_perspective", [26, 26, 38]),
+    ] {
+        let script = root.join(format!("tests/oracle/scripts/{name}.gl"));
+        let Ok(mut gl) = run_script(&script) else {
+            panic!("{name} runs");
+        };
+        let reference = root.join(format!("tests/reference/oracle/{name}.png"));
+        let (w, h, expected) = common::read_png(&reference);
+        let actual = gl.framebuffer().to_rgb8();
+        let (mut drawn, mut off) = (0, 0);
+        for k in 0..(w * h) as usize {
+            let (e, a) = (&expected[3 * k..3 * k + 3], &actual[3 * k..3 * k + 3]);
+            if e != background || a != background {
+                drawn += 1;
+                if e.iter().zip(a).any(|(x, y)| x.abs_diff(*y) > 8) {
+                    off += 1;
+                }
+            }
+        }
+        if off > 0 {
+            common::write_side_by_side(&format!("glscript-{name}"), w, h, &expected, &actual);
+        }
+        assert!(drawn > 300, "{name}: {drawn} pixels drawn");
+        assert_eq!(off, 0, "{name}: {off} of {drawn} drawn pixels differ");
+    }
 }

@@ -453,13 +453,16 @@ impl Context {
         self.vertices.clear();
     }
 
-    /// `glEnd`: draws the block. Points and lines are accepted and, for
-    /// now, not drawn (the pipeline rasterizes polygons only).
+    /// `glEnd`: draws the block.
     pub fn end(&mut self) {
         let Some(mode) = self.begun.take() else {
             return self.fail(INVALID_OPERATION);
         };
         let primitive = match mode {
+            POINTS => Primitive::Points,
+            LINES => Primitive::Lines,
+            LINE_STRIP => Primitive::LineStrip,
+            LINE_LOOP => Primitive::LineLoop,
             TRIANGLES => Primitive::Triangles,
             TRIANGLE_STRIP => Primitive::TriangleStrip,
             TRIANGLE_FAN => Primitive::TriangleFan,

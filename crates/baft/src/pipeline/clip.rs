@@ -169,8 +169,45 @@ fn clip_polygon(poly: &Polygon, plane: usize, nvar: usize) -> Polygon {
     out
 }
 
+/// The part of the segment a → b inside the view volume, its ends' clip
+/// coordinates and first `nvar` varyings interpolated (Liang–Barsky in
+/// homogeneous coordinates); `None` where nothing is inside. A point
+/// (a and b the same) is kept or dropped whole.
+pub(crate) fn clip_segment(
+    a: &ClipVertex,
+    b: &ClipVertex,
+    nvar: usize,
+) -> Option<(ClipVertex, ClipVertex)> {
+    let (da, db) = (distances(a.clip), distances(b.clip));
+    let (mut t0, mut t1) = (0.0f32, 1.0f32);
+    // Inside where the distance is ≥ 0; NaN is outside, as for triangles.
+    let inside = |d: f32| d >= 0.0;
+    for k in 0..6 {
+        let (p, q) = (da[k], db[k]);
+        match (inside(p), inside(q)) {
+            (false, false) => return None,
+            (false, true) => t0 = t0.max(p / (p - q)),
+            (true, false) => t1 = t1.min(p / (p - q)),
+            (true, true) => {}
+        }
+    }
+    if t0 > t1 {
+        return None;
+    }
+    let at = |t: f32| {
+        if t == 0.0 {
+            *a
+        } else if t == 1.0 {
+            *b
+        } else {
+            lerp_vertex(a, b, t, nvar)
+        }
+    };
+    Some((at(t0), at(t1)))
+}
+
 /// `a + t (b − a)` for the clip coordinates and the first `nvar` varyings.
-fn lerp_vertex(a: &ClipVertex, b: &ClipVertex, t: f32, nvar: usize) -> ClipVertex {
+pub(crate) fn lerp_vertex(a: &ClipVertex, b: &ClipVertex, t: f32, nvar: usize) -> ClipVertex {
     let mut var = [0.0; MAX_VARYINGS];
     for ((v, a), b) in var.iter_mut().zip(&a.var).zip(&b.var).take(nvar) {
         *v = a + t * (b - a);
@@ -301,5 +338,26 @@ mod tests {
             }
             assert!(made >= 1, "{corners:?}: clipping made no edge");
         }
+    }
+
+    #[test]
+    fn segments_are_cut_at_the_planes_with_their_varyings() {
+        // From inside (s = 0) to beyond x = w (s = 3 at x = 3): cut at x = 1,
+        // a third of the way, s = 1 there.
+        let a = vertex(0.0, 0.2, 0.0, 1.0, 0.0);
+        let b = vertex(3.0, 0.2, 0.0, 1.0, 3.0);
+        let (p, q) = clip_segment(&a, &b, 1).expect("half inside");
+        assert_eq!(p.clip, a.clip);
+        assert!((q.clip.x - 1.0).abs() < 1e-6 && (q.var[0] - 1.0).abs() < 1e-6);
+        // Both ends beyond one plane: nothing; a point inside is kept whole.
+        let c = vertex(2.0, 0.0, 0.0, 1.0, 0.0);
+        assert!(clip_segment(&b, &c, 1).is_none());
+        let (p, q) = clip_segment(&a, &a, 1).unwrap();
+        assert_eq!((p.clip, q.clip), (a.clip, a.clip));
+        // Through the view volume from corner to corner: both ends cut.
+        let (d, e) = (vertex(-4.0, -4.0, 0.0, 1.0, 0.0), vertex(4.0, 4.0, 0.0, 1.0, 8.0));
+        let (p, q) = clip_segment(&d, &e, 1).unwrap();
+        assert!((p.clip.x + 1.0).abs() < 1e-6 && (q.clip.x - 1.0).abs() < 1e-6);
+        assert!((p.var[0] - 3.0).abs() < 1e-5 && (q.var[0] - 5.0).abs() < 1e-5);
     }
 }

@@ -577,11 +577,16 @@ fn set_up(
             let state = &draw.state;
             let wireframe = state.view == Some(FragmentView::Wireframe);
             let layout = Layout::new(state);
-            let setup = Setup::new(state, layout, frame.width, frame.height);
+            let points_or_lines = draw.primitive.is_point_or_line();
+            let mut setup = Setup::new(state, layout, frame.width, frame.height);
+            if points_or_lines {
+                setup = setup.for_points_and_lines();
+            }
+            let n = draw.vertices.len();
             let flat = state.shade_model == ShadeModel::Flat;
             let vertices = &processed[draw.vertices.clone()];
             for k in job.triangles.clone() {
-                let ([a, b, c], provoking) = vertex::triangle_at(draw.primitive, k);
+                let ([a, b, c], provoking) = vertex::triangle_at(draw.primitive, k, n);
                 let corners = [&vertices[a], &vertices[b], &vertices[c]];
                 if corners.iter().any(|v| !v.clip.is_finite()) {
                     continue;
@@ -602,6 +607,17 @@ fn set_up(
                 } else {
                     corners
                 };
+                if points_or_lines {
+                    let SetupOut {
+                        triangles, planes, ..
+                    } = &mut *out;
+                    // A point is its one vertex twice (the same reference).
+                    let end = if a == b { tri[0] } else { tri[1] };
+                    setup.point_or_line(job.draw as u32, tri[0], end, layout.total, planes, |t| {
+                        triangles.push(t)
+                    });
+                    continue;
+                }
                 let clipped = clip::clip_triangle(tri, layout.total);
                 let SetupOut {
                     triangles,

@@ -98,6 +98,8 @@ pub(crate) struct Setup<'s> {
     /// Pixel rectangle writes may touch: the target ∩ the scissor box.
     clip_rect: [i32; 4],
     flat: bool,
+    /// Points and lines: never culled, front-facing, no polygon offset.
+    solid_free: bool,
     /// The viewport transformation (GL 1.5 §2.11.1): NDC x, y to window
     /// coordinates by `centre + ndc · half`, z by `zo + ndc · zs`.
     half: (f32, f32),
@@ -140,10 +142,123 @@ impl<'s> Setup<'s> {
             target_height: height as f32,
             clip_rect: rect,
             flat: state.shade_model == super::state::ShadeModel::Flat,
+            solid_free: false,
             half: (half_w, half_h),
             centre: (cx, cy),
             zs,
             zo,
+        }
+    }
+
+    /// Setup for a draw of points or lines (see [`Setup::point_or_line`]).
+    pub fn for_points_and_lines(mut self) -> Self {
+        self.solid_free = true;
+        self
+    }
+
+    /// Sets up a point (`a == b`) or the segment a → b (GL 1.5 §3.3–3.4,
+    /// size and width 1) as the polygons that cover GL's fragments: the
+    /// pixel-wide square around the point, or the parallelogram one pixel
+    /// across the segment's minor axis, its ends square to the major axis
+    /// (one fragment per column of an x-major line, per row of a y-major
+    /// one, from its start up to its end). The segment is first clipped to
+    /// the view volume with its varyings; the corners are the clipped ends
+    /// moved in clip space by their w, so that every varying keeps its
+    /// perspective-correct interpolation along the segment and is constant
+    /// across it.
+    pub fn point_or_line(
+        &self,
+        draw: u32,
+        a: &ClipVertex,
+        b: &ClipVertex,
+        nvar: usize,
+        planes: &mut Vec<Plane>,
+        mut emit: impl FnMut(Triangle),
+    ) {
+        let point = std::ptr::eq(a, b);
+        let Some((mut a, mut b)) = super::clip::clip_segment(a, b, nvar) else {
+            return;
+        };
+        let (mut sa, mut sb) = (self.window(&a), self.window(&b));
+        if !(sa.x.is_finite() && sa.y.is_finite() && sb.x.is_finite() && sb.y.is_finite()) {
+            return;
+        }
+        if !point {
+            // The diamond-exit rule (§3.4.1) at the ends: a pixel is drawn
+            // where the segment leaves its diamond |x − cx| + |y − cy| < ½.
+            // An end inside its pixel's diamond moves along the segment to
+            // that pixel's centre along the major axis: a start there then
+            // includes its pixel, an end there excludes it.
+            let x_major = (sb.x - sa.x).abs() >= (sb.y - sa.y).abs();
+            let major = |s: &Screen| if x_major { s.x } else { s.y };
+            let length = major(&sb) - major(&sa);
+            if length == 0.0 {
+                return;
+            }
+            let centre_major = |s: &Screen| {
+                let (cx, cy) = (s.x.floor() + 0.5, s.y.floor() + 0.5);
+                ((s.x - cx).abs() + (s.y - cy).abs() < 0.5).then_some(if x_major { cx } else { cy })
+            };
+            // Window-space fractions f along a → b for the new ends, taken
+            // to clip space (g of f, digest §4) to interpolate the varyings.
+            let f0 = centre_major(&sa).map_or(0.0, |c| (c - major(&sa)) / length);
+            let f1 = centre_major(&sb).map_or(1.0, |c| 1.0 + (c - major(&sb)) / length);
+            if f1 <= f0 {
+                return;
+            }
+            let (wa, wb) = (a.clip.w, b.clip.w);
+            let clip_fraction = |f: f32| f * wa / (wb + f * (wa - wb));
+            let (na, nb) = (
+                super::clip::lerp_vertex(&a, &b, clip_fraction(f0), nvar),
+                super::clip::lerp_vertex(&a, &b, clip_fraction(f1), nvar),
+            );
+            (a, b) = (na, nb);
+            (sa, sb) = (self.window(&a), self.window(&b));
+        }
+        // Half a pixel across (and along, for a point), in window pixels
+        // with y down; and how far each end moves.
+        let (across, along, shift) = if point {
+            // The pixel holding the point (§3.3: the fragment at
+            // (⌊x⌋ + ½, ⌊y⌋ + ½) in GL's window coordinates, y up), whose
+            // centre the square then has at its own.
+            let up = self.target_height - sa.y;
+            let centre = (sa.x.floor() + 0.5, self.target_height - (up.floor() + 0.5));
+            ((0.0, 0.5), (0.5, 0.0), (centre.0 - sa.x, centre.1 - sa.y))
+        } else {
+            // Start included, end excluded, whichever way the segment
+            // runs (the diamond-exit rule of §3.4.1 at pixel centres): both
+            // ends move back by one subpixel against the direction of travel,
+            // so a start on a pixel centre is inside and an end on one is out.
+            let back = |d: f32| -d.signum() / SUBPIXEL;
+            let (dx, dy) = (sb.x - sa.x, sb.y - sa.y);
+            if dx.abs() >= dy.abs() {
+                ((0.0, 0.5), (0.0, 0.0), (back(dx), 0.0))
+            } else {
+                ((0.5, 0.0), (0.0, 0.0), (0.0, back(dy)))
+            }
+        };
+        let (half_w, half_h) = self.half;
+        // A window offset (dx, dy) of a vertex with clip w, in clip space.
+        let moved = |v: &ClipVertex, dx: f32, dy: f32| {
+            let mut c = *v;
+            c.clip.x += dx / half_w * v.clip.w;
+            c.clip.y -= dy / half_h * v.clip.w;
+            c
+        };
+        let (ux, uy) = along;
+        let (vx, vy) = across;
+        let (sx, sy) = shift;
+        let corners = [
+            moved(&a, sx - ux - vx, sy - uy - vy),
+            moved(&b, sx + ux - vx, sy + uy - vy),
+            moved(&b, sx + ux + vx, sy + uy + vy),
+            moved(&a, sx - ux + vx, sy - uy + vy),
+        ];
+        for tri in [[0, 1, 2], [0, 2, 3]] {
+            let t = tri.map(|k| &corners[k]);
+            if let Some(t) = self.triangle(draw, t, planes) {
+                emit(t);
+            }
         }
     }
 
@@ -186,8 +301,10 @@ impl<'s> Setup<'s> {
         // counter-clockwise (GL 1.5 §3.5.1 eq. 3.6). Rows run down, so negate.
         let area = -((screen[1].x - screen[0].x) * (screen[2].y - screen[0].y)
             - (screen[2].x - screen[0].x) * (screen[1].y - screen[0].y));
-        let front_facing = (area > 0.0) == (self.state.front_face == FrontFace::Ccw);
+        let front_facing =
+            self.solid_free || (area > 0.0) == (self.state.front_face == FrontFace::Ccw);
         match self.state.cull {
+            _ if self.solid_free => {}
             Some(CullFace::FrontAndBack) => return None,
             Some(CullFace::Front) if front_facing => return None,
             Some(CullFace::Back) if !front_facing => return None,
@@ -257,7 +374,8 @@ impl<'s> Setup<'s> {
             }
         };
         let mut z = plane(screen[0].z, screen[1].z, screen[2].z);
-        if let Some(offset) = self.state.polygon_offset {
+        // POLYGON_OFFSET_FILL offsets polygons only (§3.5.5).
+        if let Some(offset) = self.state.polygon_offset.filter(|_| !self.solid_free) {
             // GL 1.5 §3.5.5 eq. 3.10: o = m·factor + r·units, m the maximum
             // depth slope, r the resolution of a 24-bit depth buffer.
             let m = z.dx.abs().max(z.dy.abs());

@@ -71,8 +71,16 @@ named_enum! {
 }
 
 named_enum! {
-    /// The primitives of `glBegin` that make polygons.
+    /// The primitives of `glBegin`.
     Primitive {
+        /// One point per vertex, a pixel wide (GL's point size 1).
+        Points = "points",
+        /// A line segment per two vertices, a pixel wide (line width 1).
+        Lines = "lines",
+        /// Segments joining each vertex to the next.
+        LineStrip = "line_strip",
+        /// A strip closed from the last vertex back to the first.
+        LineLoop = "line_loop",
         Triangles = "triangles",
         TriangleStrip = "triangle_strip",
         TriangleFan = "triangle_fan",
@@ -80,6 +88,17 @@ named_enum! {
         QuadStrip = "quad_strip",
         /// One convex polygon, drawn as a fan from its first vertex.
         Polygon = "polygon",
+    }
+}
+
+impl Primitive {
+    /// Points or lines: rasterized as the pixel-wide squares and
+    /// parallelograms GL's rules cover (GL 1.5 §3.3–3.4), never culled.
+    pub fn is_point_or_line(self) -> bool {
+        matches!(
+            self,
+            Primitive::Points | Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop
+        )
     }
 }
 

@@ -415,14 +415,20 @@ fn generate_modes(
 #[cfg(test)]
 pub(crate) fn assemble(primitive: Primitive, n: usize, mut emit: impl FnMut([usize; 3], usize)) {
     for k in 0..triangle_count(primitive, n) {
-        let (tri, provoking) = triangle_at(primitive, k);
+        let (tri, provoking) = triangle_at(primitive, k, n);
         emit(tri, provoking);
     }
 }
 
-/// How many triangles a block of `n` vertices of `primitive` makes.
+/// How many triangles a block of `n` vertices of `primitive` makes (for
+/// points and lines: how many points or segments).
 pub(crate) fn triangle_count(primitive: Primitive, n: usize) -> usize {
     match primitive {
+        Primitive::Points => n,
+        Primitive::Lines => n / 2,
+        Primitive::LineStrip => n.saturating_sub(1),
+        Primitive::LineLoop if n >= 2 => n,
+        Primitive::LineLoop => 0,
         Primitive::Triangles => n / 3,
         Primitive::TriangleStrip | Primitive::TriangleFan | Primitive::Polygon => {
             n.saturating_sub(2)
@@ -432,11 +438,20 @@ pub(crate) fn triangle_count(primitive: Primitive, n: usize) -> usize {
     }
 }
 
-/// Triangle `k` of a block of `primitive` (see [`assemble`]): its vertex
-/// indices in drawing order and its provoking vertex.
+/// Triangle `k` of a block of `n` vertices of `primitive` (see
+/// [`assemble`]): its vertex indices in drawing order and its provoking
+/// vertex.
 #[inline]
-pub(crate) fn triangle_at(primitive: Primitive, k: usize) -> ([usize; 3], usize) {
+pub(crate) fn triangle_at(primitive: Primitive, k: usize, n: usize) -> ([usize; 3], usize) {
     match primitive {
+        // A point repeats its vertex; a segment is [a, b, b] (GL 1.5 table
+        // 2.11: a segment's colour under flat shading is its second
+        // vertex's, the closing segment of a loop takes the first).
+        Primitive::Points => ([k, k, k], k),
+        Primitive::Lines => ([2 * k, 2 * k + 1, 2 * k + 1], 2 * k + 1),
+        Primitive::LineStrip => ([k, k + 1, k + 1], k + 1),
+        Primitive::LineLoop if k + 1 < n => ([k, k + 1, k + 1], k + 1),
+        Primitive::LineLoop => ([k, 0, 0], 0),
         Primitive::Triangles => {
             let i = 3 * k;
             ([i, i + 1, i + 2], i + 2)

@@ -2182,6 +2182,8 @@ impl Resolver<'_> {
         }
         let needed = match primitive {
             Primitive::Quads | Primitive::QuadStrip => 4,
+            Primitive::Points => 1,
+            Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop => 2,
             _ => 3,
         };
         if vertices.len() < needed {
