@@ -53,6 +53,18 @@ impl Default for TexObject {
 }
 
 impl TexObject {
+    /// Sets level `level` of face `face` (a colour image: no longer a depth
+    /// texture), to be built into the pipeline's texture again.
+    fn set_level(&mut self, face: usize, level: usize, image: TexImage, format: Format) {
+        let levels = &mut self.faces[face];
+        if levels.len() <= level {
+            levels.resize(level + 1, None);
+        }
+        levels[level] = Some((image, format));
+        self.depth = None;
+        self.built = None;
+    }
+
     /// The pipeline's texture, or `None` where GL would disable the unit:
     /// no image, or a mipmap filter on an incomplete chain (§3.8.10).
     fn texture(&mut self) -> Option<Arc<Texture>> {
@@ -166,6 +178,16 @@ impl Default for UnitState {
     }
 }
 
+/// The kind of texture a binding target (`TEXTURE_2D`, `TEXTURE_CUBE_MAP`)
+/// holds.
+fn binding(target: GLenum) -> Option<Kind> {
+    match target {
+        TEXTURE_2D => Some(Kind::TwoD),
+        TEXTURE_CUBE_MAP => Some(Kind::Cube),
+        _ => None,
+    }
+}
+
 /// The face index of a `TexImage2D` target, and the kind it belongs to.
 fn image_target(target: GLenum) -> Option<(Kind, usize)> {
     match target {
@@ -242,10 +264,8 @@ impl Context {
         if self.inside_begin() {
             return;
         }
-        let kind = match target {
-            TEXTURE_2D => Kind::TwoD,
-            TEXTURE_CUBE_MAP => Kind::Cube,
-            _ => return self.fail(INVALID_ENUM),
+        let Some(kind) = binding(target) else {
+            return self.fail(INVALID_ENUM);
         };
         if name != 0 {
             let object = self.textures.by_name.entry(name).or_default();
@@ -350,14 +370,7 @@ impl Context {
         let image =
             TexImage::new(width as u32, height as u32, texels).expect("the size was checked");
         let object = self.bound(object_kind);
-        let levels = &mut object.faces[face];
-        let level = level as usize;
-        if levels.len() <= level {
-            levels.resize(level + 1, None);
-        }
-        levels[level] = Some((image, stored));
-        object.depth = None;
-        object.built = None;
+        object.set_level(face, level as usize, image, stored);
     }
 
     /// `glCopyTexImage2D(target, level, internal, x, y, width, height,
@@ -432,14 +445,7 @@ impl Context {
         }
         let image = TexImage::new(width as u32, height as u32, texels).expect("a valid size");
         let object = self.bound(kind);
-        object.depth = None;
-        let levels = &mut object.faces[face];
-        let level = level as usize;
-        if levels.len() <= level {
-            levels.resize(level + 1, None);
-        }
-        levels[level] = Some((image, stored));
-        object.built = None;
+        object.set_level(face, level as usize, image, stored);
     }
 
     /// `glTexParameteri` on the texture bound to `target`.
@@ -462,10 +468,8 @@ impl Context {
         if self.inside_begin() {
             return;
         }
-        let kind = match target {
-            TEXTURE_2D => Kind::TwoD,
-            TEXTURE_CUBE_MAP => Kind::Cube,
-            _ => return self.fail(INVALID_ENUM),
+        let Some(kind) = binding(target) else {
+            return self.fail(INVALID_ENUM);
         };
         let wrap = |e| {
             Some(match e? {

@@ -355,7 +355,10 @@ mod tests {
         let (p, q) = clip_segment(&a, &a, 1).unwrap();
         assert_eq!((p.clip, q.clip), (a.clip, a.clip));
         // Through the view volume from corner to corner: both ends cut.
-        let (d, e) = (vertex(-4.0, -4.0, 0.0, 1.0, 0.0), vertex(4.0, 4.0, 0.0, 1.0, 8.0));
+        let (d, e) = (
+            vertex(-4.0, -4.0, 0.0, 1.0, 0.0),
+            vertex(4.0, 4.0, 0.0, 1.0, 8.0),
+        );
         let (p, q) = clip_segment(&d, &e, 1).unwrap();
         assert!((p.clip.x + 1.0).abs() < 1e-6 && (q.clip.x - 1.0).abs() < 1e-6);
         assert!((p.var[0] - 3.0).abs() < 1e-5 && (q.var[0] - 5.0).abs() < 1e-5);
