@@ -259,11 +259,10 @@ fn state(draw: &DrawCase) -> DrawState {
 }
 
 fn record(case: &Case, frame: &mut Frame) {
-    frame.clear(Clear {
-        color: Some(Vec4::from_array(case.clear_color)),
-        depth: Some(case.clear_depth),
-        stencil: None,
-    });
+    frame.clear(Clear::color_and_depth(
+        Vec4::from_array(case.clear_color),
+        case.clear_depth,
+    ));
     for draw in &case.draws {
         let state = state(draw);
         let vertices: Vec<Vertex> = draw

@@ -855,10 +855,20 @@ impl Context {
         if mask & !(COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT | STENCIL_BUFFER_BIT) != 0 {
             return self.fail(INVALID_VALUE);
         }
+        // GL clears through the write masks, inside the scissor box
+        // (§4.2.3); the box is in window coordinates, y up.
+        let rect = self.caps.scissor_test.then(|| {
+            let [x, y, w, h] = self.scissor;
+            let top = self.height as i32 - (y + h);
+            [x, top, x.saturating_add(w), top.saturating_add(h)]
+        });
         let clear = Clear {
             color: (mask & COLOR_BUFFER_BIT != 0).then_some(self.clear_color),
-            depth: (mask & DEPTH_BUFFER_BIT != 0).then_some(self.clear_depth),
+            depth: (mask & DEPTH_BUFFER_BIT != 0 && self.depth_mask).then_some(self.clear_depth),
             stencil: (mask & STENCIL_BUFFER_BIT != 0).then_some(self.clear_stencil),
+            color_mask: self.color_mask,
+            stencil_mask: self.stencil.write_mask,
+            rect,
         };
         self.frame.clear(clear);
         self.pending = true;

@@ -347,3 +347,46 @@ fn the_glut_loop_runs_display_and_idle_as_glut_does() {
     let e = bare.main_loop_headless(1, |_, _| Ok(())).unwrap_err();
     assert!(e.to_string().contains("glutDisplayFunc"), "{e}");
 }
+
+/// glClear writes through the colour, depth and stencil masks and only
+/// inside the scissor box when the scissor test is on (GL 1.5 §4.2.3).
+#[test]
+fn clears_obey_the_masks_and_the_scissor_box() {
+    let mut gl = context(); // 32x24
+    // One pixel, its row padded to PACK_ALIGNMENT (4): the first three bytes.
+    let at = |gl: &mut Context, x: i32, y: i32| {
+        gl.read_pixels(x, y, 1, 1, RGB, UNSIGNED_BYTE)[..3].to_vec()
+    };
+    gl.clear_color(1.0, 0.0, 0.0, 1.0);
+    gl.clear(COLOR_BUFFER_BIT | DEPTH_BUFFER_BIT);
+    // The box x 4..12, y 2..6 (window coordinates, y up).
+    gl.scissor(4, 2, 8, 4);
+    gl.enable(SCISSOR_TEST);
+    gl.clear_color(0.0, 1.0, 0.0, 1.0);
+    gl.clear(COLOR_BUFFER_BIT);
+    assert_eq!(at(&mut gl, 5, 3), [0, 255, 0]);
+    assert_eq!(at(&mut gl, 11, 5), [0, 255, 0]);
+    for (x, y) in [(3, 3), (12, 3), (5, 1), (5, 6), (20, 20)] {
+        assert_eq!(
+            at(&mut gl, x, y),
+            [255, 0, 0],
+            "({x}, {y}) is outside the box"
+        );
+    }
+    gl.disable(SCISSOR_TEST);
+    // Red masked off: only green and blue change.
+    gl.color_mask(false, true, true, true);
+    gl.clear_color(0.0, 0.0, 1.0, 1.0);
+    gl.clear(COLOR_BUFFER_BIT);
+    assert_eq!(at(&mut gl, 20, 20), [255, 0, 255]);
+    assert_eq!(at(&mut gl, 5, 3), [0, 0, 255]);
+    gl.color_mask(true, true, true, true);
+    // A depth clear with depth writes off leaves the depth buffer.
+    gl.clear_depth(0.25);
+    gl.depth_mask(false);
+    gl.clear(DEPTH_BUFFER_BIT);
+    assert!(gl.framebuffer().depths().iter().all(|&d| d == 1.0));
+    gl.depth_mask(true);
+    gl.clear(DEPTH_BUFFER_BIT);
+    assert!(gl.framebuffer().depths().iter().all(|&d| d == 0.25));
+}

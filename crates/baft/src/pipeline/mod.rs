@@ -57,8 +57,9 @@ use raster::Band;
 use setup::{Plane, Setup, Triangle};
 use vertex::{ClipVertex, Layout, VertexStage};
 
-/// What a `glClear` clears, and to what.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// What a `glClear` clears, and to what: the buffers named, through the
+/// write masks, inside the scissor box (GL 1.5 §4.2.3).
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Clear {
     /// RGBA in [0, 1] (`glClearColor`).
     pub color: Option<Vec4>,
@@ -66,6 +67,27 @@ pub struct Clear {
     pub depth: Option<f32>,
     /// `glClearStencil`.
     pub stencil: Option<u8>,
+    /// Which of R, G, B, A the colour clear writes (`glColorMask`).
+    pub color_mask: [bool; 4],
+    /// Which stencil bits it writes (`glStencilMask`).
+    pub stencil_mask: u8,
+    /// Only pixels in this box, in target rows (x0, y0, x1, y1, top row
+    /// first, exclusive ends): the scissor box when the scissor test is on.
+    pub rect: Option<[i32; 4]>,
+}
+
+impl Default for Clear {
+    /// Nothing cleared; every mask open; the whole target.
+    fn default() -> Self {
+        Clear {
+            color: None,
+            depth: None,
+            stencil: None,
+            color_mask: [true; 4],
+            stencil_mask: 0xff,
+            rect: None,
+        }
+    }
 }
 
 impl Clear {
@@ -74,7 +96,7 @@ impl Clear {
         Clear {
             color: Some(color),
             depth: Some(depth),
-            stencil: None,
+            ..Clear::default()
         }
     }
 }
@@ -196,7 +218,7 @@ impl Frame {
     }
 
     /// Clears the target's buffers, like `glClear`, at this point of the
-    /// command stream (the scissor box and the masks do not apply).
+    /// command stream, through the clear's masks and box.
     pub fn clear(&mut self, clear: Clear) {
         self.commands.push(Command::Clear(clear));
     }

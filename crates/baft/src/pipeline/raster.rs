@@ -38,14 +38,50 @@ pub(crate) struct Band<'a> {
 impl Band<'_> {
     /// `glClear` of this band's rows.
     pub fn clear(&mut self, clear: &super::Clear) {
-        if let Some(c) = clear.color {
-            self.color.fill(to_unorm8(c));
+        let rows = self.depth.len() / self.width;
+        let whole =
+            clear.rect.is_none() && clear.color_mask == [true; 4] && clear.stencil_mask == 0xff;
+        if whole {
+            if let Some(c) = clear.color {
+                self.color.fill(to_unorm8(c));
+            }
+            if let Some(d) = clear.depth {
+                self.depth.fill(d.clamp(0.0, 1.0));
+            }
+            if let Some(s) = clear.stencil {
+                self.stencil.fill(s);
+            }
+            return;
         }
-        if let Some(d) = clear.depth {
-            self.depth.fill(d.clamp(0.0, 1.0));
-        }
-        if let Some(s) = clear.stencil {
-            self.stencil.fill(s);
+        let [x0, y0, x1, y1] = clear.rect.unwrap_or([0, 0, self.width as i32, i32::MAX]);
+        let (x0, x1) = (
+            x0.clamp(0, self.width as i32) as usize,
+            x1.clamp(0, self.width as i32) as usize,
+        );
+        let first = (y0 - self.y0).clamp(0, rows as i32) as usize;
+        let last = (y1.saturating_sub(self.y0)).clamp(0, rows as i32) as usize;
+        let color = clear.color.map(to_unorm8);
+        let depth = clear.depth.map(|d| d.clamp(0.0, 1.0));
+        let m = clear.stencil_mask;
+        for row in first..last {
+            let span = row * self.width + x0..row * self.width + x1;
+            if let Some(c) = color {
+                for p in &mut self.color[span.clone()] {
+                    for k in 0..4 {
+                        if clear.color_mask[k] {
+                            p[k] = c[k];
+                        }
+                    }
+                }
+            }
+            if let Some(d) = depth {
+                self.depth[span.clone()].fill(d);
+            }
+            if let Some(s) = clear.stencil {
+                for v in &mut self.stencil[span] {
+                    *v = (*v & !m) | (s & m);
+                }
+            }
         }
     }
 }
