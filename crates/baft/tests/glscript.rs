@@ -251,6 +251,10 @@ impl Interp {
                 let (face, name, v) = (e(0)?, e(1)?, fs(2)?);
                 self.gl().materialfv(face, name, &v);
             }
+            "glColorMaterial" => {
+                let (face, mode) = (e(0)?, e(1)?);
+                self.gl().color_material_func(face, mode);
+            }
             "glActiveTexture" => {
                 let u = e(0)?;
                 self.active = u - gl::TEXTURE0;

@@ -30,9 +30,9 @@ use crate::error::Result;
 use crate::light::Light;
 use crate::light::{LightModel, Lighting, MAX_LIGHTS, Material};
 use crate::pipeline::{
-    AlphaTest, Blend, BlendFactor, Clear, CompareFunc, CullFace, DrawState, Frame, FrontFace,
-    MAX_TEXTURE_UNITS as UNITS, PolygonOffset, Primitive, Renderer, ShadeModel, StencilOp,
-    StencilState, Target, Vertex, Viewport,
+    AlphaTest, Blend, BlendFactor, Clear, ColorMaterial, ColorMaterialMode, CompareFunc, CullFace,
+    DrawState, Frame, FrontFace, MAX_TEXTURE_UNITS as UNITS, PolygonOffset, Primitive, Renderer,
+    ShadeModel, StencilOp, StencilState, Target, Vertex, Viewport,
 };
 use crate::transform::{self, MatrixStack, StackError};
 
@@ -64,6 +64,7 @@ struct Caps {
     alpha_test: bool,
     scissor_test: bool,
     stencil_test: bool,
+    color_material: bool,
     cube_map_seamless: bool,
     lights: [bool; MAX_LIGHTS],
 }
@@ -110,6 +111,8 @@ pub struct Context {
     scissor: [i32; 4],
 
     lights: [Light; MAX_LIGHTS],
+    /// `glColorMaterial`'s faces and mode.
+    color_material: ColorMaterial,
     model: LightModel,
     front: Material,
     back: Material,
@@ -166,6 +169,11 @@ impl Context {
             alpha_func: (CompareFunc::Always, 0.0),
             scissor: [0, 0, width as i32, height as i32],
             lights,
+            color_material: ColorMaterial {
+                front: true,
+                back: true,
+                mode: ColorMaterialMode::AmbientAndDiffuse,
+            },
             model: LightModel::default(),
             front: Material::default(),
             back: Material::default(),
@@ -514,11 +522,14 @@ impl Context {
     }
 
     pub fn color3f(&mut self, r: f32, g: f32, b: f32) {
-        self.current.color = Vec4::new(r, g, b, 1.0);
+        self.color4f(r, g, b, 1.0);
     }
 
+    /// `glColor4f`; with `COLOR_MATERIAL` on, the tracked material
+    /// properties take the colour too.
     pub fn color4f(&mut self, r: f32, g: f32, b: f32, a: f32) {
         self.current.color = Vec4::new(r, g, b, a);
+        self.track_color_material();
     }
 
     /// `glColor3ub`: each byte over 255.
@@ -586,12 +597,13 @@ impl Context {
             ALPHA_TEST => c.alpha_test,
             SCISSOR_TEST => c.scissor_test,
             STENCIL_TEST => c.stencil_test,
+            COLOR_MATERIAL => c.color_material,
             TEXTURE_CUBE_MAP_SEAMLESS => c.cube_map_seamless,
             TEXTURE_2D => unit.enabled_2d,
             TEXTURE_CUBE_MAP => unit.enabled_cube,
             TEXTURE_GEN_S..=TEXTURE_GEN_Q => unit.gen_enabled[(cap - TEXTURE_GEN_S) as usize],
             LIGHT0..=LIGHT7 => c.lights[(cap - LIGHT0) as usize],
-            DITHER | MULTISAMPLE | RESCALE_NORMAL | COLOR_MATERIAL => false,
+            DITHER | MULTISAMPLE | RESCALE_NORMAL => false,
             _ => {
                 self.fail(INVALID_ENUM);
                 false
@@ -615,6 +627,10 @@ impl Context {
             ALPHA_TEST => c.alpha_test = on,
             SCISSOR_TEST => c.scissor_test = on,
             STENCIL_TEST => c.stencil_test = on,
+            COLOR_MATERIAL => {
+                c.color_material = on;
+                self.track_color_material();
+            }
             TEXTURE_CUBE_MAP_SEAMLESS => c.cube_map_seamless = on,
             TEXTURE_2D => unit.enabled_2d = on,
             TEXTURE_CUBE_MAP => unit.enabled_cube = on,
@@ -987,6 +1003,42 @@ impl Context {
 
     // ---- the draw state --------------------------------------------------
 
+    /// `glColorMaterial(face, mode)`.
+    pub fn color_material_func(&mut self, face: GLenum, mode: GLenum) {
+        if self.inside_begin() {
+            return;
+        }
+        let (front, back) = match face {
+            FRONT => (true, false),
+            BACK => (false, true),
+            FRONT_AND_BACK => (true, true),
+            _ => return self.fail(INVALID_ENUM),
+        };
+        let mode = match mode {
+            AMBIENT => ColorMaterialMode::Ambient,
+            DIFFUSE => ColorMaterialMode::Diffuse,
+            SPECULAR => ColorMaterialMode::Specular,
+            EMISSION => ColorMaterialMode::Emission,
+            AMBIENT_AND_DIFFUSE => ColorMaterialMode::AmbientAndDiffuse,
+            _ => return self.fail(INVALID_ENUM),
+        };
+        self.color_material = ColorMaterial { front, back, mode };
+    }
+
+    /// While `COLOR_MATERIAL` is on, the current colour is the tracked
+    /// material properties' value (§2.14.3): the material keeps it after.
+    fn track_color_material(&mut self) {
+        if self.caps.color_material {
+            let (cm, color) = (self.color_material, self.current.color);
+            if cm.front {
+                self.front = cm.apply(&self.front, color);
+            }
+            if cm.back {
+                self.back = cm.apply(&self.back, color);
+            }
+        }
+    }
+
     /// The pipeline state GL's state describes now.
     fn draw_state(&mut self) -> DrawState {
         let mut state = DrawState::new(self.width, self.height);
@@ -1028,6 +1080,7 @@ impl Context {
             });
         }
         state.textures = self.texture_units();
+        state.color_material = self.caps.color_material.then_some(self.color_material);
         state
     }
 }

@@ -34,10 +34,10 @@ mod vertex;
 mod wire;
 
 pub use state::{
-    AlphaTest, Blend, BlendFactor, CompareFunc, CullFace, DepthCompare, DepthState, DrawState,
-    FragmentView, FrontFace, MAX_TEXTURE_UNITS, MIP_COLORS, OVERDRAW_COLORS, PolygonOffset,
-    Primitive, ShadeModel, ShadowTest, StencilOp, StencilState, TexEnv, TexEnvMode, TexGen,
-    TexGenMode, TextureUnit, Viewport,
+    AlphaTest, Blend, BlendFactor, ColorMaterial, ColorMaterialMode, CompareFunc, CullFace,
+    DepthCompare, DepthState, DrawState, FragmentView, FrontFace, MAX_TEXTURE_UNITS, MIP_COLORS,
+    OVERDRAW_COLORS, PolygonOffset, Primitive, ShadeModel, ShadowTest, StencilOp, StencilState,
+    TexEnv, TexEnvMode, TexGen, TexGenMode, TextureUnit, Viewport,
 };
 pub use target::{MAX_TARGET_PIXELS, MAX_TARGET_SIZE, Target, check_size};
 pub use vertex::Vertex;

@@ -347,6 +347,46 @@ pub struct DrawState {
     /// A learning view (beyond GL): what the fragments write instead of
     /// their colour, or how they are interpolated. `None` is the picture.
     pub view: Option<FragmentView>,
+    /// `GL_COLOR_MATERIAL`: each vertex's colour stands for material
+    /// properties in the lighting equation (per-vertex lighting only).
+    pub color_material: Option<ColorMaterial>,
+}
+
+/// `glColorMaterial(face, mode)` (GL 1.5 §2.14.3): which faces' material
+/// takes the vertex colour, and for which properties.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ColorMaterial {
+    pub front: bool,
+    pub back: bool,
+    pub mode: ColorMaterialMode,
+}
+
+/// The material properties `GL_COLOR_MATERIAL` replaces.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ColorMaterialMode {
+    Ambient,
+    Diffuse,
+    Specular,
+    Emission,
+    AmbientAndDiffuse,
+}
+
+impl ColorMaterial {
+    /// `material` with the tracked properties set to `color`.
+    pub fn apply(&self, material: &crate::light::Material, color: Vec4) -> crate::light::Material {
+        let mut m = *material;
+        match self.mode {
+            ColorMaterialMode::Ambient => m.ambient = color,
+            ColorMaterialMode::Diffuse => m.diffuse = color,
+            ColorMaterialMode::Specular => m.specular = color,
+            ColorMaterialMode::Emission => m.emission = color,
+            ColorMaterialMode::AmbientAndDiffuse => {
+                m.ambient = color;
+                m.diffuse = color;
+            }
+        }
+        m
+    }
 }
 
 named_enum! {
@@ -555,6 +595,7 @@ impl Clone for DrawState {
             stencil,
             shadows,
             view,
+            color_material,
         } = source;
         self.modelview = *modelview;
         self.projection = *projection;
@@ -586,6 +627,7 @@ impl Clone for DrawState {
         self.stencil = *stencil;
         self.shadows.clone_from(shadows);
         self.view = *view;
+        self.color_material = *color_material;
     }
 }
 
@@ -613,6 +655,7 @@ impl DrawState {
             stencil: None,
             shadows: Vec::new(),
             view: None,
+            color_material: None,
         }
     }
 }

@@ -288,7 +288,12 @@ impl<'s> VertexStage<'s> {
             put(at, secondary, 4);
         }
         if let (Some(at), Some(back)) = (layout.back, &self.back) {
-            let back = back.shade(eye, -n);
+            let back = match (&s.lighting, s.color_material.filter(|c| c.back)) {
+                (Some(lighting), Some(cm)) => {
+                    lighting.shade(eye, -n, &cm.apply(&lighting.back, v.color))
+                }
+                _ => back.shade(eye, -n),
+            };
             put(at, back.primary, 4);
             if layout.secondary.is_some() {
                 put(at + 4, back.secondary, 4);
@@ -327,6 +332,11 @@ impl<'s> VertexStage<'s> {
     fn front_colors(&self, v: &Vertex, eye: Vec4, n: Vec3) -> (Vec4, Vec4) {
         match (&self.state.lighting, &self.front) {
             (None, _) => (v.color.clamp(Vec4::ZERO, Vec4::ONE), Vec4::ZERO),
+            (Some(lighting), Some(_)) if self.state.color_material.is_some_and(|c| c.front) => {
+                let cm = self.state.color_material.expect("checked");
+                let shade = lighting.shade(eye, n, &cm.apply(&lighting.front, v.color));
+                (shade.primary, shade.secondary)
+            }
             (Some(_), Some(front)) => {
                 let shade = front.shade(eye, n);
                 (shade.primary, shade.secondary)
