@@ -11,12 +11,14 @@ mkdir -p "$out"
 render() { "$baft" render "$@"; echo "  $out/$(basename "${@: -1}")"; }
 
 "$baft" animate examples/orbit.toml --frames 60 --size 320x200 -o "$out/orbit.gif"; echo "  $out/orbit.gif"
-# docs/images/viewer.png is a screenshot of the window under Xvfb: docs/viewer.md says how.
+# docs/images/viewer.png and glut-window.png are screenshots of windows under Xvfb:
+# docs/viewer.md and docs/porting.md say how.
 render examples/filtering.toml -o "$out/filtering.png"
 render examples/inside-the-cube.toml -o "$out/inside-the-cube.png"
 render examples/duck.toml -o "$out/duck.png"
 render examples/dynamic-cubemap.toml -o "$out/dynamic-cubemap.png"
 render examples/shadow-acne.toml -o "$out/shadow-acne-bias.png"
+render examples/lines-and-points.toml -o "$out/lines-and-points.png"
 render examples/reference/floor_mandrill_mipmap.toml --view uv -o "$out/view-uv.png"
 render examples/spot.toml --view normals -o "$out/view-normals.png"
 # Which thread takes which band differs from run to run: this picture does too.
