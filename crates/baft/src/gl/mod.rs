@@ -119,6 +119,9 @@ pub struct Context {
 
     textures: texture::Objects,
     units: Vec<UnitState>,
+    /// The GL unit each of the last draw's pipeline units is (its
+    /// coordinate set).
+    unit_sets: Vec<usize>,
     active: usize,
     unpack_alignment: usize,
     pack_alignment: usize,
@@ -179,6 +182,7 @@ impl Context {
             back: Material::default(),
             textures: texture::Objects::default(),
             units: vec![UnitState::default(); UNITS],
+            unit_sets: Vec::new(),
             active: 0,
             unpack_alignment: 4,
             pack_alignment: 4,
@@ -480,6 +484,16 @@ impl Context {
             _ => return,
         };
         let state = self.draw_state();
+        // Enabled units after one that is off: each pipeline unit k reads
+        // the coordinates of the GL unit it is.
+        if self.unit_sets.iter().enumerate().any(|(k, &u)| k != u) {
+            for v in &mut self.vertices {
+                let given = v.texcoords;
+                for (k, &u) in self.unit_sets.iter().enumerate() {
+                    v.texcoords[k] = given[u];
+                }
+            }
+        }
         self.frame.draw(&state, primitive, &self.vertices);
         self.pending = true;
     }

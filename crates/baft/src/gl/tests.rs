@@ -390,3 +390,46 @@ fn clears_obey_the_masks_and_the_scissor_box() {
     gl.clear(DEPTH_BUFFER_BIT);
     assert!(gl.framebuffer().depths().iter().all(|&d| d == 0.25));
 }
+
+/// A unit that is off before an enabled one: the enabled unit still reads
+/// its own coordinates (here unit 1's, given with glMultiTexCoord).
+#[test]
+fn an_enabled_unit_reads_its_own_coordinates_after_one_that_is_off() {
+    let mut gl = context();
+    gl.pixel_storei(UNPACK_ALIGNMENT, 1);
+    gl.active_texture(TEXTURE1);
+    let [name] = gl.gen_textures(1)[..] else {
+        unreachable!()
+    };
+    gl.bind_texture(TEXTURE_2D, name);
+    // 2x1: black, white.
+    gl.tex_image_2d(
+        TEXTURE_2D,
+        0,
+        RGB as i32,
+        2,
+        1,
+        0,
+        RGB,
+        UNSIGNED_BYTE,
+        &[0, 0, 0, 255, 255, 255],
+    );
+    gl.tex_parameteri(TEXTURE_2D, TEXTURE_MIN_FILTER, NEAREST as i32);
+    gl.tex_parameteri(TEXTURE_2D, TEXTURE_MAG_FILTER, NEAREST as i32);
+    gl.tex_envi(TEXTURE_ENV, TEXTURE_ENV_MODE, REPLACE as i32);
+    gl.enable(TEXTURE_2D);
+    gl.matrix_mode(PROJECTION);
+    gl.ortho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
+    gl.matrix_mode(MODELVIEW);
+    gl.begin(QUADS);
+    for (x, y) in [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+        // Unit 0's coordinates would read black everywhere; unit 1's white.
+        gl.tex_coord2f(0.25, 0.5);
+        gl.multi_tex_coord2f(TEXTURE1, 0.75, 0.5);
+        gl.vertex2f(x, y);
+    }
+    gl.end();
+    assert_eq!(gl.get_error(), NO_ERROR);
+    let p = gl.read_pixels(16, 12, 1, 1, RGB, UNSIGNED_BYTE);
+    assert_eq!(p[..3], [255, 255, 255]);
+}
