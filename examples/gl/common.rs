@@ -16,6 +16,21 @@ pub struct Image {
     pub px: Vec<u8>,
 }
 
+impl Image {
+    /// The RGB of baft's texels, row for row.
+    fn of(image: &baft::texture::TexImage) -> Image {
+        Image {
+            w: image.width() as usize,
+            h: image.height() as usize,
+            px: image
+                .texels()
+                .iter()
+                .flat_map(|t| [t[0], t[1], t[2]])
+                .collect(),
+        }
+    }
+}
+
 /// `ref_init(w, h)`: a context with the viewport over the framebuffer,
 /// dithering and multisampling off, pixel rows packed, the nicest
 /// perspective correction.
@@ -112,71 +127,19 @@ fn img_load(path: &Path, order: baft::texture::RowOrder) -> Image {
         eprintln!("{e}");
         std::process::exit(1);
     });
-    Image {
-        w: image.width() as usize,
-        h: image.height() as usize,
-        px: image
-            .texels()
-            .iter()
-            .flat_map(|t| [t[0], t[1], t[2]])
-            .collect(),
-    }
+    Image::of(&image)
 }
 
 /// `tex_checkerboard()`: the lecture's `makeCheckerboard`, 64x64, 8x8
-/// squares of (c, c, 0).
+/// squares of (c, c, 0) (baft's own, `procedural::checkerboard`).
 pub fn tex_checkerboard() -> Image {
-    let mut px = Vec::with_capacity(64 * 64 * 3);
-    for i in 0..64 {
-        for j in 0..64 {
-            let c = (((i / 8) + (j / 8)) % 2) as u8 * 255;
-            px.extend([c, c, 0]);
-        }
-    }
-    Image { w: 64, h: 64, px }
+    Image::of(&baft::texture::procedural::checkerboard())
 }
 
-/// `tex_fakesphere()`: the lecture's `fakeSphere(s, t)` sampled at texel
-/// centres, 64x64 grey.
+/// `tex_fakesphere()`: the lecture's `fakeSphere(s, t)` at texel centres,
+/// 64x64 grey (baft's own, `procedural::fake_sphere`).
 pub fn tex_fakesphere() -> Image {
-    let mut px = Vec::with_capacity(64 * 64 * 3);
-    for i in 0..64 {
-        for j in 0..64 {
-            let (s, t) = ((j as f64 + 0.5) / 64.0, (i as f64 + 0.5) / 64.0);
-            let r = ((s - 0.5) * (s - 0.5) + (t - 0.5) * (t - 0.5)).sqrt();
-            let v = if r < 0.3 { 1.0 - r / 0.3 } else { 0.2 };
-            let g = (255.0 * v + 0.5).floor() as u8;
-            px.extend([g, g, g]);
-        }
-    }
-    Image { w: 64, h: 64, px }
-}
-
-/// `img_box_half(s)`: each texel the rounded mean of a 2x2 block.
-pub fn img_box_half(s: &Image) -> Image {
-    let (w, h) = ((s.w / 2).max(1), (s.h / 2).max(1));
-    let t = |r: usize, q: usize, c: usize| u32::from(s.px[3 * (r * s.w + q) + c]);
-    let mut px = vec![0u8; w * h * 3];
-    for i in 0..h {
-        for j in 0..w {
-            for c in 0..3 {
-                let v = if s.w > 1 && s.h > 1 {
-                    (t(2 * i, 2 * j, c)
-                        + t(2 * i, 2 * j + 1, c)
-                        + t(2 * i + 1, 2 * j, c)
-                        + t(2 * i + 1, 2 * j + 1, c)
-                        + 2)
-                        >> 2
-                } else if s.w > 1 {
-                    (t(0, 2 * j, c) + t(0, 2 * j + 1, c) + 1) >> 1
-                } else {
-                    (t(2 * i, 0, c) + t(2 * i + 1, 0, c) + 1) >> 1
-                };
-                px[3 * (i * w + j) + c] = v as u8;
-            }
-        }
-    }
-    Image { w, h, px }
+    Image::of(&baft::texture::procedural::fake_sphere(64, 64).expect("a valid size"))
 }
 
 /// `tex_upload(target, level, im)`: `glTexImage2D(…, GL_RGB, …)`.
@@ -196,20 +159,21 @@ pub fn tex_upload(gl: &mut Context, target: gl::GLenum, level: i32, im: &Image) 
 }
 
 /// `tex_upload_mipmaps_box(target, im)`: level 0 and box-filtered levels
-/// down to 1x1; returns the number of levels.
+/// down to 1x1 (the harness's `img_box_half` rule, which baft's
+/// `mipmap::box_chain` implements); returns the number of levels.
 pub fn tex_upload_mipmaps_box(gl: &mut Context, target: gl::GLenum, im: &Image) -> i32 {
-    tex_upload(gl, target, 0, im);
-    let mut level = 0;
-    let mut cur = img_box_half(im);
-    loop {
-        level += 1;
-        tex_upload(gl, target, level, &cur);
-        if cur.w == 1 && cur.h == 1 {
-            break;
-        }
-        cur = img_box_half(&cur);
+    let texels = im
+        .px
+        .chunks_exact(3)
+        .map(|p| [p[0], p[1], p[2], 255])
+        .collect();
+    let level0 =
+        baft::texture::TexImage::new(im.w as u32, im.h as u32, texels).expect("a valid size");
+    let chain = baft::texture::mipmap::box_chain(level0);
+    for (level, image) in chain.iter().enumerate() {
+        tex_upload(gl, target, level as i32, &Image::of(image));
     }
-    level + 1
+    chain.len() as i32
 }
 
 /// `Mesh`: positions, normals and texture coordinates per vertex (as the

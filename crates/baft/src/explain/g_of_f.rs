@@ -179,6 +179,12 @@ mod tests {
                 .map(|&(f, gm)| (gm - g(f, ratio)).abs())
                 .fold(0.0, f64::max);
             assert!(worst < 1e-3, "ratio {ratio}: off the curve by {worst}");
+            // In fact within the ramp's resolution: half a texel, 1.22·10⁻⁴.
+            let half_texel = 0.5 / f64::from(TEXELS);
+            assert!(
+                worst <= half_texel + 1e-9,
+                "ratio {ratio}: {worst} > half a texel"
+            );
             let (f, gm) = points[points.len() / 2];
             match ratio {
                 r if r > 1.0 => assert!(gm < f - 0.1, "farther B: g {gm} lags f {f}"),

@@ -119,9 +119,6 @@ pub struct Context {
 
     textures: texture::Objects,
     units: Vec<UnitState>,
-    /// The GL unit each of the last draw's pipeline units is (its
-    /// coordinate set).
-    unit_sets: Vec<usize>,
     active: usize,
     unpack_alignment: usize,
     pack_alignment: usize,
@@ -182,7 +179,6 @@ impl Context {
             back: Material::default(),
             textures: texture::Objects::default(),
             units: vec![UnitState::default(); UNITS],
-            unit_sets: Vec::new(),
             active: 0,
             unpack_alignment: 4,
             pack_alignment: 4,
@@ -209,7 +205,7 @@ impl Context {
 
     /// `glGetError`: the error recorded since the last call, or
     /// `NO_ERROR`; clears it. Between `begin` and `end` it is itself an
-    /// `INVALID_OPERATION` and returns `NO_ERROR`... as GL says it returns 0.
+    /// `INVALID_OPERATION`, and returns 0 (`NO_ERROR`), as GL's does.
     pub fn get_error(&mut self) -> GLenum {
         if self.begun.is_some() {
             self.fail(INVALID_OPERATION);
@@ -481,15 +477,15 @@ impl Context {
             QUADS => Primitive::Quads,
             QUAD_STRIP => Primitive::QuadStrip,
             POLYGON => Primitive::Polygon,
-            _ => return,
+            _ => unreachable!("begin takes only the ten primitives"),
         };
-        let state = self.draw_state();
+        let (state, sets) = self.draw_state();
         // Enabled units after one that is off: each pipeline unit k reads
         // the coordinates of the GL unit it is.
-        if self.unit_sets.iter().enumerate().any(|(k, &u)| k != u) {
+        if sets.iter().enumerate().any(|(k, &u)| k != u) {
             for v in &mut self.vertices {
                 let given = v.texcoords;
-                for (k, &u) in self.unit_sets.iter().enumerate() {
+                for (k, &u) in sets.iter().enumerate() {
                     v.texcoords[k] = given[u];
                 }
             }
@@ -1053,8 +1049,9 @@ impl Context {
         }
     }
 
-    /// The pipeline state GL's state describes now.
-    fn draw_state(&mut self) -> DrawState {
+    /// The pipeline state GL's state describes now, and the GL unit of each
+    /// of its texture units.
+    fn draw_state(&mut self) -> (DrawState, Vec<usize>) {
         let mut state = DrawState::new(self.width, self.height);
         state.modelview = self.modelview.top();
         state.projection = self.projection.top();
@@ -1093,9 +1090,10 @@ impl Context {
                 back: self.back,
             });
         }
-        state.textures = self.texture_units();
+        let (sets, units) = self.texture_units().into_iter().unzip();
+        state.textures = units;
         state.color_material = self.caps.color_material.then_some(self.color_material);
-        state
+        (state, sets)
     }
 }
 

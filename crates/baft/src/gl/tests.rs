@@ -7,6 +7,27 @@ fn context() -> Context {
     Context::new(32, 24, Renderer::new(1).unwrap()).unwrap()
 }
 
+/// A new texture name bound to `TEXTURE_2D` with an RGB level 0 of
+/// `width`x`height` texels `rgb`.
+fn rgb_texture(gl: &mut Context, width: i32, height: i32, rgb: &[u8]) -> u32 {
+    let [name] = gl.gen_textures(1)[..] else {
+        unreachable!("one name asked for")
+    };
+    gl.bind_texture(TEXTURE_2D, name);
+    gl.tex_image_2d(
+        TEXTURE_2D,
+        0,
+        RGB as i32,
+        width,
+        height,
+        0,
+        RGB,
+        UNSIGNED_BYTE,
+        rgb,
+    );
+    name
+}
+
 #[test]
 fn the_initial_state_is_gls() {
     let mut gl = context();
@@ -196,23 +217,9 @@ fn only_the_first_error_is_kept_until_read() {
 fn a_textured_quad_is_drawn_through_the_pipeline() {
     let mut gl = context();
     gl.pixel_storei(UNPACK_ALIGNMENT, 1);
-    let [name] = gl.gen_textures(1)[..] else {
-        unreachable!()
-    };
-    gl.bind_texture(TEXTURE_2D, name);
     // 2x2: red, green (row t = 0), blue, white (row t = 1).
     let texels = [255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255];
-    gl.tex_image_2d(
-        TEXTURE_2D,
-        0,
-        RGB as i32,
-        2,
-        2,
-        0,
-        RGB,
-        UNSIGNED_BYTE,
-        &texels,
-    );
+    rgb_texture(&mut gl, 2, 2, &texels);
     gl.tex_parameteri(TEXTURE_2D, TEXTURE_MIN_FILTER, NEAREST as i32);
     gl.tex_parameteri(TEXTURE_2D, TEXTURE_MAG_FILTER, NEAREST as i32);
     gl.tex_envi(TEXTURE_ENV, TEXTURE_ENV_MODE, REPLACE as i32);
@@ -251,21 +258,7 @@ fn a_textured_quad_is_drawn_through_the_pipeline() {
 #[test]
 fn an_incomplete_mipmap_chain_disables_texturing() {
     let mut gl = context();
-    let [name] = gl.gen_textures(1)[..] else {
-        unreachable!()
-    };
-    gl.bind_texture(TEXTURE_2D, name);
-    gl.tex_image_2d(
-        TEXTURE_2D,
-        0,
-        RGB as i32,
-        2,
-        2,
-        0,
-        RGB,
-        UNSIGNED_BYTE,
-        &[9; 16],
-    );
+    rgb_texture(&mut gl, 2, 2, &[9; 16]);
     gl.enable(TEXTURE_2D);
     // The default minification filter is NEAREST_MIPMAP_LINEAR.
     assert!(gl.texture_units().is_empty());
@@ -281,9 +274,9 @@ fn an_incomplete_mipmap_chain_disables_texturing() {
         &[9; 4],
     );
     assert_eq!(gl.texture_units().len(), 1);
-    assert_eq!(gl.texture_units()[0].texture.levels().len(), 2);
+    assert_eq!(gl.texture_units()[0].1.texture.levels().len(), 2);
     gl.tex_parameteri(TEXTURE_2D, TEXTURE_MIN_FILTER, LINEAR as i32);
-    assert_eq!(gl.texture_units()[0].texture.levels().len(), 1);
+    assert_eq!(gl.texture_units()[0].1.texture.levels().len(), 1);
 }
 
 /// The GLUT-style loop: display when a redisplay is posted, idle
@@ -398,22 +391,8 @@ fn an_enabled_unit_reads_its_own_coordinates_after_one_that_is_off() {
     let mut gl = context();
     gl.pixel_storei(UNPACK_ALIGNMENT, 1);
     gl.active_texture(TEXTURE1);
-    let [name] = gl.gen_textures(1)[..] else {
-        unreachable!()
-    };
-    gl.bind_texture(TEXTURE_2D, name);
     // 2x1: black, white.
-    gl.tex_image_2d(
-        TEXTURE_2D,
-        0,
-        RGB as i32,
-        2,
-        1,
-        0,
-        RGB,
-        UNSIGNED_BYTE,
-        &[0, 0, 0, 255, 255, 255],
-    );
+    rgb_texture(&mut gl, 2, 1, &[0, 0, 0, 255, 255, 255]);
     gl.tex_parameteri(TEXTURE_2D, TEXTURE_MIN_FILTER, NEAREST as i32);
     gl.tex_parameteri(TEXTURE_2D, TEXTURE_MAG_FILTER, NEAREST as i32);
     gl.tex_envi(TEXTURE_ENV, TEXTURE_ENV_MODE, REPLACE as i32);

@@ -664,13 +664,11 @@ impl Context {
     /// where cube mapping is enabled, else its 2-D texture where enabled
     /// (GL 1.5 §3.8.15's precedence); units without a usable texture are
     /// off, as GL turns off a unit with an incomplete texture.
-    ///
-    /// The pipeline reads its k-th unit's coordinates from a vertex's set
-    /// k: `unit_sets` says which GL unit's set that is (see `end`, which
-    /// moves the sets where a unit that is off precedes an enabled one).
-    pub(super) fn texture_units(&mut self) -> Vec<TextureUnit> {
+    /// Each with its GL unit: the pipeline reads its k-th unit's
+    /// coordinates from a vertex's set k, so `end` moves the sets where a
+    /// unit that is off precedes an enabled one.
+    pub(super) fn texture_units(&mut self) -> Vec<(usize, TextureUnit)> {
         let mut out = Vec::new();
-        self.unit_sets.clear();
         for u in 0..UNITS {
             let unit = self.units[u].clone();
             let kind = if unit.enabled_cube {
@@ -705,8 +703,7 @@ impl Context {
             t.texgen.object_planes = unit.texgen.object_planes;
             t.texgen.eye_planes = unit.texgen.eye_planes;
             t.matrix = self.texture_matrices[u].top();
-            out.push(t);
-            self.unit_sets.push(u);
+            out.push((u, t));
         }
         out
     }

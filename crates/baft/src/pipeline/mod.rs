@@ -633,8 +633,8 @@ fn set_up(
                     let SetupOut {
                         triangles, planes, ..
                     } = &mut *out;
-                    // A point is its one vertex twice (the same reference).
-                    let end = if a == b { tri[0] } else { tri[1] };
+                    // A point is its vertex three times; a segment [a, b, b].
+                    let end = (a != b).then_some(tri[1]);
                     setup.point_or_line(job.draw as u32, tri[0], end, layout.total, planes, |t| {
                         triangles.push(t)
                     });

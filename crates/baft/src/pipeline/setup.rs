@@ -156,7 +156,7 @@ impl<'s> Setup<'s> {
         self
     }
 
-    /// Sets up a point (`a == b`) or the segment a → b (GL 1.5 §3.3–3.4,
+    /// Sets up the point `a` (`b` is `None`) or the segment a → b (GL 1.5 §3.3–3.4,
     /// size and width 1) as the polygons that cover GL's fragments: the
     /// pixel-wide square around the point, or the parallelogram one pixel
     /// across the segment's minor axis, its ends square to the major axis
@@ -170,12 +170,13 @@ impl<'s> Setup<'s> {
         &self,
         draw: u32,
         a: &ClipVertex,
-        b: &ClipVertex,
+        b: Option<&ClipVertex>,
         nvar: usize,
         planes: &mut Vec<Plane>,
         mut emit: impl FnMut(Triangle),
     ) {
-        let point = std::ptr::eq(a, b);
+        let point = b.is_none();
+        let b = b.unwrap_or(a);
         let Some((mut a, mut b)) = super::clip::clip_segment(a, b, nvar) else {
             return;
         };
